@@ -303,8 +303,8 @@ long rss_bytes() {
 
 /// The element pass of Simulation::evaluate_forces alone (same chunks, colours
 /// and OpenMP loop), into a private force array: the "element forces" phase.
-/// It rebuilds the schedule with make_chunk_schedule's default chunk size, as
-/// Simulation does; if Simulation ever chooses another size, change it here too.
+/// It rebuilds the schedule with default_chunk_size, as Simulation does; if
+/// Simulation ever chooses another size, change it here too.
 struct ElementPass {
   ChunkSchedule schedule;
   std::vector<ChunkResult> results;
@@ -313,7 +313,7 @@ struct ElementPass {
   explicit ElementPass(const Simulation& sim) {
     std::vector<SolidBlock*> raw;
     for (const auto& b : sim.blocks()) raw.push_back(b.get());
-    schedule = make_chunk_schedule(raw, static_cast<int>(sim.num_nodes()));
+    schedule = make_chunk_schedule(raw, static_cast<int>(sim.num_nodes()), default_chunk_size(sim.num_elements()));
     results.resize(schedule.chunks.size());
     f.assign(3 * sim.num_nodes(), 0.0);
   }

@@ -73,6 +73,8 @@ class Hex8UniformBlock final : public SolidBlockStorage<Law, 1> {
     Lanes sig[6], rho, wave, modulus, l13;
     Mat3 rot[W];
     bool ok[W];
+    typename Base::OnePointKinematics kin;
+    this->one_point_kinematics(idx, L, vm, vol, dt, kin);
     for (int l = 0; l < W; ++l) {
       const int e = idx[l];
       ok[l] = l < active && vol[l] > 0.0 && vm[l] > 0.0;
@@ -83,9 +85,7 @@ class Hex8UniformBlock final : public SolidBlockStorage<Law, 1> {
         rot[l] = Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1};
         continue;
       }
-      double lv[9];
-      for (int k = 0; k < 9; ++k) lv[k] = L[k][l];
-      const auto o = this->one_point_update(e, lv, vm[l], vol[l], ctx, hg_.ihq <= 3,
+      const auto o = this->one_point_update(e, l, kin, vm[l], vol[l], ctx,
                                             [&] { return reference_gradient(e, nodes.x0, x, y, z, l); });
       rot[l] = o.R;
       modulus[l] = o.modulus;

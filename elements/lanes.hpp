@@ -46,4 +46,24 @@ inline void velocity_gradient_lanes(const Lanes* vx, const Lanes* vy, const Lane
   }
 }
 
+/// Cube root of each lane, for positive normal doubles (non-positive lanes give
+/// 0): an exponent-thirds guess from the bit pattern (one third of the biased
+/// exponent plus a bias constant, relative error < 4 %) and three Halley steps
+/// y <- y (y^3 + 2x) / (2y^3 + x), each cubing the relative error, so the result
+/// is within a few ulp of std::cbrt (tested) without a libm call per lane.
+inline Lanes cbrt_lanes(Lanes v) {
+  using Bits = std::int64_t __attribute__((vector_size(32)));
+  const Lanes x = v > 0.0 ? v : Lanes{} + 1.0;
+  Bits i;
+  __builtin_memcpy(&i, &x, sizeof i);
+  i = i / 3 + 0x2a9f7893782da1ceLL;  // (bits - bias)/3 + bias with bias = 1023 << 52
+  Lanes y;
+  __builtin_memcpy(&y, &i, sizeof y);
+  for (int k = 0; k < 3; ++k) {
+    const Lanes y3 = y * y * y;
+    y = y * (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return v > 0.0 ? y : Lanes{};
+}
+
 }  // namespace hbm

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "elements/lanes.hpp"
 #include "elements/solid_block.hpp"
 #include "elements/solid_common.hpp"
 #include "materials/material.hpp"
@@ -91,31 +92,58 @@ class SolidBlockStorage : public SolidBlock {
     double wave = 0;     ///< dilatational wave speed
     double modulus = 0;  ///< rho0 c^2 from the law
     double trd = 0;      ///< tr(D)
-    double l13 = 0;      ///< V^(1/3) when computed (compression or `need_l13`), else 0
+    double l13 = 0;      ///< V^(1/3)
     double energy = 0;   ///< internal energy increment incl. bulk viscosity
     bool failed = false;
     Mat3 R{1, 0, 0, 0, 1, 0, 0, 0, 1};
   };
 
-  /// One-point (constant strain) update of element e from its velocity
-  /// gradient times the mid-step volume (`lv`, row-major), the mid-step and
-  /// current volumes: Hughes-Winget rotation, law update, bulk viscosity,
-  /// midpoint internal energy. `F` is evaluated only for hyperelastic laws.
+  /// Law-independent kinematics of the one-point update for a batch, all
+  /// lanes at once: D = sym(L) and the Hughes-Winget rotation R of the
+  /// mid-step spin (L = VL / V^{n+1/2}), the rotated stress R sigma^n R^T and
+  /// V^(1/3) of the current volume (for bulk viscosity and viscous hourglass).
+  struct OnePointKinematics {
+    Lanes d[6];      ///< rate of deformation, Voigt order
+    Lanes R[9];      ///< incremental rotation, row-major
+    Lanes sigma[6];  ///< R sigma^n R^T
+    Lanes l13;       ///< V^(1/3), 0 for non-positive volumes
+  };
+
+  /// Fills `k` for the elements idx[0..kLanes) from V L (`VL`, row-major),
+  /// the mid-step volume `vm` and the current volume `vol`.
+  void one_point_kinematics(const int* idx, const Lanes* VL, Lanes vm, Lanes vol, double dt,
+                            OnePointKinematics& k) const {
+    const Lanes iv = vm > 0.0 ? 1.0 / vm : Lanes{};
+    Lanes L[9];
+    for (int c = 0; c < 9; ++c) L[c] = VL[c] * iv;
+    k.d[0] = L[0], k.d[1] = L[4], k.d[2] = L[8];
+    k.d[3] = 0.5 * (L[1] + L[3]), k.d[4] = 0.5 * (L[5] + L[7]), k.d[5] = 0.5 * (L[6] + L[2]);
+    hughes_winget<Lanes>(0.5 * dt * (L[7] - L[5]), 0.5 * dt * (L[2] - L[6]), 0.5 * dt * (L[3] - L[1]), k.R);
+    Lanes s[6];
+    for (int l = 0; l < kLanes; ++l) {
+      const Sym6& st = stress_[idx[l]];
+      s[0][l] = st.xx, s[1][l] = st.yy, s[2][l] = st.zz, s[3][l] = st.xy, s[4][l] = st.yz, s[5][l] = st.zx;
+    }
+    rotate_sym(k.R, s, k.sigma);
+    k.l13 = cbrt_lanes(vol);
+  }
+
+  /// One-point (constant strain) update of element e in lane l of a batch
+  /// whose kinematics `k` are computed: law update, bulk viscosity, midpoint
+  /// internal energy. `F` is evaluated only for hyperelastic laws.
   template <class DeformationGradient>
-  OnePoint one_point_update(int e, const double* lv, double vm, double vol, const StepContext& ctx, bool need_l13,
+  OnePoint one_point_update(int e, int l, const OnePointKinematics& k, double vm, double vol, const StepContext& ctx,
                             DeformationGradient&& F) {
     OnePoint o;
-    const double dt = ctx.dt, iv = 1.0 / vm;
-    const double l0 = lv[0] * iv, l1 = lv[1] * iv, l2 = lv[2] * iv, l3 = lv[3] * iv, l4 = lv[4] * iv;
-    const double l5 = lv[5] * iv, l6 = lv[6] * iv, l7 = lv[7] * iv, l8 = lv[8] * iv;
+    const double dt = ctx.dt;
     PointInput in;
     in.dt = dt;
-    const Sym6 d{l0, l4, l8, 0.5 * (l1 + l3), 0.5 * (l5 + l7), 0.5 * (l6 + l2)};
+    const Sym6 d{k.d[0][l], k.d[1][l], k.d[2][l], k.d[3][l], k.d[4][l], k.d[5][l]};
     in.deps = dt * d;
-    in.R = hughes_winget(0.5 * dt * (l7 - l5), 0.5 * dt * (l2 - l6), 0.5 * dt * (l3 - l1));
+    for (int c = 0; c < 9; ++c) in.R[c] = k.R[c][l];
     in.J = vol / v0_[e];
     if constexpr (Law::needs_deformation_gradient) in.F = F();
-    const Sym6 sigma_old = rotate(in.R, stress_[e]);
+    const Sym6 sigma_old{k.sigma[0][l], k.sigma[1][l], k.sigma[2][l], k.sigma[3][l], k.sigma[4][l], k.sigma[5][l]};
     o.sigma = sigma_old;
     const PointResult res = law_.update(in, o.sigma, state_[e]);
     stress_[e] = o.sigma;
@@ -126,7 +154,7 @@ class SolidBlockStorage : public SolidBlock {
     o.rho = rho0 * v0_[e] / vol;
     o.wave = std::sqrt(res.wave_modulus / rho0);
     o.trd = d.trace();
-    if (o.trd < 0.0 || need_l13) o.l13 = std::cbrt(vol);
+    o.l13 = k.l13[l];
     if (o.trd < 0.0) o.q = bulk_viscosity(o.rho, o.l13, o.wave, o.trd, ctx.q1, ctx.q2);
     o.energy = (0.5 * ddot(sigma_old + o.sigma, in.deps) - o.q * o.trd * dt) * vm;
     return o;

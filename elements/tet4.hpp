@@ -83,6 +83,8 @@ class Tet4Block final : public SolidBlockStorage<Law, 1> {
 
     Lanes sig[6];
     bool ok[W];
+    typename Base::OnePointKinematics kin;
+    this->one_point_kinematics(idx, L, vm, vol, dt, kin);
     for (int l = 0; l < W; ++l) {
       const int e = idx[l];
       ok[l] = l < active && vol[l] > 0.0 && vm[l] > 0.0;
@@ -91,9 +93,7 @@ class Tet4Block final : public SolidBlockStorage<Law, 1> {
         for (auto& sv : sig) sv[l] = 0.0;
         continue;
       }
-      double lv[9];
-      for (int k = 0; k < 9; ++k) lv[k] = L[k][l];
-      const auto o = this->one_point_update(e, lv, vm[l], vol[l], ctx, false,
+      const auto o = this->one_point_update(e, l, kin, vm[l], vol[l], ctx,
                                             [&] { return reference_gradient(e, nodes.x0, x, y, z, l); });
       sig[0][l] = o.sigma.xx - o.q, sig[1][l] = o.sigma.yy - o.q, sig[2][l] = o.sigma.zz - o.q;
       sig[3][l] = o.sigma.xy, sig[4][l] = o.sigma.yz, sig[5][l] = o.sigma.zx;

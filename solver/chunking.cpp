@@ -1,10 +1,16 @@
 #include "solver/chunking.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <stdexcept>
 
 namespace hbm {
+
+int default_chunk_size(long num_elements) {
+  const auto target = static_cast<unsigned long>(std::max(1L, num_elements / 128));
+  return static_cast<int>(std::clamp<unsigned long>(std::bit_floor(target), 64, 4096));
+}
 
 ChunkSchedule make_chunk_schedule(const std::vector<SolidBlock*>& blocks, int num_nodes, int chunk_size) {
   ChunkSchedule s;

@@ -22,7 +22,14 @@ struct ChunkSchedule {
   std::vector<std::vector<int>> colors;   ///< chunk indices per colour, ascending
 };
 
+/// Chunk size for a model of `num_elements`: about num_elements / 128 rounded
+/// down to a power of two, within [64, 4096]. Small chunks keep a small model
+/// parallel; large ones cut the number of colours (barriers) and per-chunk
+/// overhead in a large one. It depends on the model only, never on the thread
+/// count, so results stay bitwise identical for any number of threads.
+int default_chunk_size(long num_elements);
+
 /// Splits blocks into chunks of at most chunk_size elements and colours them greedily.
-ChunkSchedule make_chunk_schedule(const std::vector<SolidBlock*>& blocks, int num_nodes, int chunk_size = 64);
+ChunkSchedule make_chunk_schedule(const std::vector<SolidBlock*>& blocks, int num_nodes, int chunk_size);
 
 }  // namespace hbm

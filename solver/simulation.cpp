@@ -54,7 +54,7 @@ Simulation::Simulation(const Model& model) : model_(model) {
 
   std::vector<SolidBlock*> raw;
   for (auto& b : blocks_) raw.push_back(b.get());
-  schedule_ = make_chunk_schedule(raw, static_cast<int>(n));
+  schedule_ = make_chunk_schedule(raw, static_cast<int>(n), default_chunk_size(static_cast<long>(model.solids.size())));
   chunk_results_.resize(schedule_.chunks.size());
 
   // f^0 and dt^{1/2} from an element pass at rest (dt = 0).

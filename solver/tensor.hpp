@@ -67,25 +67,44 @@ inline Sym6 left_cauchy_green(const Mat3& F) {
   return {row(0, 0), row(1, 1), row(2, 2), row(0, 1), row(1, 2), row(2, 0)};
 }
 
-/// R s R^T for a rotation (or any) matrix R.
-inline Sym6 rotate(const Mat3& R, const Sym6& s) {
-  const Mat3 S{s.xx, s.xy, s.zx, s.xy, s.yy, s.yz, s.zx, s.yz, s.zz};
-  Mat3 RS = matmul(R, S);
+/// R s R^T for a rotation (or any) matrix R (row-major, 9) and a symmetric s
+/// in Voigt order (xx yy zz xy yz zx); T is double or a lane vector.
+template <class T>
+inline void rotate_sym(const T* R, const T* s, T* out) {
+  const T S[9] = {s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2]};
+  T RS[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) RS[3 * i + j] = R[3 * i] * S[j] + R[3 * i + 1] * S[3 + j] + R[3 * i + 2] * S[6 + j];
   auto c = [&](int i, int j) { return RS[3 * i] * R[3 * j] + RS[3 * i + 1] * R[3 * j + 1] + RS[3 * i + 2] * R[3 * j + 2]; };
-  return {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(1, 2), c(2, 0)};
+  out[0] = c(0, 0), out[1] = c(1, 1), out[2] = c(2, 2), out[3] = c(0, 1), out[4] = c(1, 2), out[5] = c(2, 0);
+}
+
+inline Sym6 rotate(const Mat3& R, const Sym6& s) {
+  const double in[6] = {s.xx, s.yy, s.zz, s.xy, s.yz, s.zx};
+  double o[6];
+  rotate_sym(R.data(), in, o);
+  return {o[0], o[1], o[2], o[3], o[4], o[5]};
 }
 
 /// Hughes-Winget incremental rotation R = (I - A/2)^-1 (I + A/2) for the spin
 /// increment A = W dt, given by its axial vector w (A v = w x v); the Cayley
 /// form R = I + 2/(1+|h|^2) (H + H^2) with h = w/2. Exactly orthogonal.
-inline Mat3 hughes_winget(double wx, double wy, double wz) {
-  const double hx = 0.5 * wx, hy = 0.5 * wy, hz = 0.5 * wz;
-  const double s = 2.0 / (1.0 + hx * hx + hy * hy + hz * hz);
+/// T is double or a lane vector; R is row-major.
+template <class T>
+inline void hughes_winget(T wx, T wy, T wz, T* R) {
+  const T hx = 0.5 * wx, hy = 0.5 * wy, hz = 0.5 * wz;
   // H = [[0,-hz,hy],[hz,0,-hx],[-hy,hx,0]]; H^2 = h h^T - |h|^2 I
-  const double h2 = hx * hx + hy * hy + hz * hz;
-  return {1.0 + s * (hx * hx - h2),  s * (-hz + hx * hy),       s * (hy + hx * hz),
-          s * (hz + hx * hy),        1.0 + s * (hy * hy - h2),  s * (-hx + hy * hz),
-          s * (-hy + hx * hz),       s * (hx + hy * hz),        1.0 + s * (hz * hz - h2)};
+  const T h2 = hx * hx + hy * hy + hz * hz;
+  const T s = 2.0 / (1.0 + h2);
+  R[0] = 1.0 + s * (hx * hx - h2), R[1] = s * (-hz + hx * hy), R[2] = s * (hy + hx * hz);
+  R[3] = s * (hz + hx * hy), R[4] = 1.0 + s * (hy * hy - h2), R[5] = s * (-hx + hy * hz);
+  R[6] = s * (-hy + hx * hz), R[7] = s * (hx + hy * hz), R[8] = 1.0 + s * (hz * hz - h2);
+}
+
+inline Mat3 hughes_winget(double wx, double wy, double wz) {
+  Mat3 R;
+  hughes_winget(wx, wy, wz, R.data());
+  return R;
 }
 
 }  // namespace hbm
