@@ -308,7 +308,7 @@ long rss_bytes() {
 struct ElementPass {
   ChunkSchedule schedule;
   std::vector<ChunkResult> results;
-  std::vector<double> f;
+  AlignedVector<double> f;  // aligned like Simulation::f_
 
   explicit ElementPass(const Simulation& sim) {
     std::vector<SolidBlock*> raw;
@@ -399,39 +399,41 @@ int run(int argc, char** argv) {
       const long nn = static_cast<long>(bc.model.num_nodes());
       std::fprintf(stderr, "%s %ld elements (%dx%dx%d cells), %ld nodes: mesh %.2f s\n", type.c_str(), ne, bc.dims[0],
                    bc.dims[1], bc.dims[2], nn, mesh_s);
+      // One Simulation per thread count, all built and warmed up first; the
+      // timed repetitions then alternate between thread counts (rep 1: 1, 2
+      // threads; rep 2: 1, 2; ...) so that a drift of the machine's speed
+      // over the minutes of a case hits every thread count alike.
+      const std::size_t nthr = opt.threads.size();
+      std::vector<std::unique_ptr<Simulation>> sims(nthr);
+      std::vector<Row> case_rows(nthr);
       long warm_total = opt.warmup, cycles = opt.cycles;
-      std::vector<double> ref_coords;
-      int ref_threads = 0;
-      bool case_deterministic = true;
-      for (std::size_t ti = 0; ti < opt.threads.size(); ++ti) {
+      for (std::size_t ti = 0; ti < nthr; ++ti) {
         const int nt = opt.threads[ti];
         omp_set_num_threads(nt);
-        Row row;
+        Row& row = case_rows[ti];
         row.type = type, row.elements = ne, row.nodes = nn, row.threads = nt;
         malloc_trim(0);
         const long rss0 = rss_bytes();
         const auto t0 = Clock::now();
-        auto sim = std::make_unique<Simulation>(bc.model);
+        sims[ti] = std::make_unique<Simulation>(bc.model);
+        Simulation& sim = *sims[ti];
         row.build_s = seconds_since(t0);
         row.rss_b = static_cast<double>(rss_bytes() - rss0) / ne;
-        row.state_b = static_cast<double>(sim->state_bytes()) / ne;
+        row.state_b = static_cast<double>(sim.state_bytes()) / ne;
         if (ti == 0) {
           // The mesh fills the box exactly once: total mass = rho * volume.
           const double expect = 7.85e-6 * bc.dims[0] * bc.dims[1] * bc.dims[2];
-          if (std::abs(sim->total_mass() - expect) > 1e-9 * expect)
+          if (std::abs(sim.total_mass() - expect) > 1e-9 * expect)
             std::fprintf(stderr, "warning: %s mesh mass %.9g differs from rho*V = %.9g\n", type.c_str(),
-                         sim->total_mass(), expect);
-        }
-
-        if (ti == 0) {
-          for (long c = 0; c < opt.warmup; ++c) sim->step();
+                         sim.total_mass(), expect);
+          for (long c = 0; c < opt.warmup; ++c) sim.step();
           if (cycles == 0) {
             // Calibrate on this thread count, then size a repetition so that
             // even the largest thread count (assuming perfect scaling) runs >= min_seconds.
             const auto tc = Clock::now();
             long nc = 0;
             do {
-              sim->step();
+              sim.step();
               ++nc;
             } while (seconds_since(tc) < 0.2 && nc < 100000);
             warm_total += nc;
@@ -440,41 +442,59 @@ int run(int argc, char** argv) {
             cycles = std::max(cycles, 2L);
           }
         } else {
-          for (long c = 0; c < warm_total; ++c) sim->step();
+          for (long c = 0; c < warm_total; ++c) sim.step();
         }
         row.cycles = cycles;
-        double cpu = 0;
-        const double best = best_of(
-            opt.repeat, [&] { for (long c = 0; c < cycles; ++c) sim->step(); }, &cpu);
-        row.ns = 1e9 * best / (static_cast<double>(cycles) * ne);
-        row.cpu_ns = 1e9 * cpu / (static_cast<double>(cycles) * ne);
-
-        // Determinism: the same cycles from the same start must give the same bits.
-        const std::vector<double>& x = sim->coordinates();
-        if (ti == 0) {
-          ref_coords = x;
-          ref_threads = nt;
-        } else if (nt != ref_threads) {
-          any_compared = true;
-          const bool same = x.size() == ref_coords.size() &&
-                            std::memcmp(x.data(), ref_coords.data(), x.size() * sizeof(double)) == 0;
-          case_deterministic = case_deterministic && same;
+      }
+      std::vector<double> best(nthr, 1e300), cpu(nthr, 0.0);
+      for (int r = 0; r < opt.repeat; ++r) {
+        for (std::size_t ti = 0; ti < nthr; ++ti) {
+          omp_set_num_threads(opt.threads[ti]);
+          double c = 0;
+          const double wall = best_of(1, [&] { for (long k = 0; k < cycles; ++k) sims[ti]->step(); }, &c);
+          if (wall < best[ti]) best[ti] = wall, cpu[ti] = c;
         }
-
-        // Element pass alone (mutates element stress; done after the coordinates were taken).
-        ElementPass pass(*sim);
-        row.colors = static_cast<int>(pass.schedule.colors.size());
-        row.chunks = static_cast<long>(pass.schedule.chunks.size());
-        pass.run(*sim);
-        const long elem_cycles = std::max(2L, cycles);
-        const double best_e = best_of(opt.repeat, [&] {
-          for (long c = 0; c < elem_cycles; ++c) pass.run(*sim);
-        });
-        row.ns_elem = 1e9 * best_e / (static_cast<double>(elem_cycles) * ne);
-        std::fprintf(stderr, "  %d thread(s): build %.2f s, %ld+%ldx%d cycles, %.1f ns/element-cycle\n", nt,
-                     row.build_s, warm_total, cycles, opt.repeat, row.ns);
+      }
+      // Determinism: the same cycles from the same start must give the same bits.
+      bool case_deterministic = true;
+      for (std::size_t ti = 1; ti < nthr; ++ti) {
+        if (opt.threads[ti] == opt.threads[0]) continue;
+        any_compared = true;
+        const std::vector<double>& x0 = sims[0]->coordinates();
+        const std::vector<double>& x = sims[ti]->coordinates();
+        case_deterministic = case_deterministic && x.size() == x0.size() &&
+                             std::memcmp(x.data(), x0.data(), x.size() * sizeof(double)) == 0;
+      }
+      // Element pass alone (mutates element stress; done after the coordinates were
+      // compared), again alternating thread counts.
+      std::vector<std::unique_ptr<ElementPass>> passes(nthr);
+      std::vector<double> best_e(nthr, 1e300);
+      const long elem_cycles = std::max(2L, cycles);
+      for (std::size_t ti = 0; ti < nthr; ++ti) {
+        omp_set_num_threads(opt.threads[ti]);
+        passes[ti] = std::make_unique<ElementPass>(*sims[ti]);
+        passes[ti]->run(*sims[ti]);
+      }
+      for (int r = 0; r < opt.repeat; ++r)
+        for (std::size_t ti = 0; ti < nthr; ++ti) {
+          omp_set_num_threads(opt.threads[ti]);
+          best_e[ti] = std::min(best_e[ti], best_of(1, [&] {
+            for (long c = 0; c < elem_cycles; ++c) passes[ti]->run(*sims[ti]);
+          }));
+        }
+      for (std::size_t ti = 0; ti < nthr; ++ti) {
+        Row& row = case_rows[ti];
+        row.ns = 1e9 * best[ti] / (static_cast<double>(cycles) * ne);
+        row.cpu_ns = 1e9 * cpu[ti] / (static_cast<double>(cycles) * ne);
+        row.colors = static_cast<int>(passes[ti]->schedule.colors.size());
+        row.chunks = static_cast<long>(passes[ti]->schedule.chunks.size());
+        row.ns_elem = 1e9 * best_e[ti] / (static_cast<double>(elem_cycles) * ne);
+        std::fprintf(stderr, "  %d thread(s): build %.2f s, %ld+%ldx%d cycles, %.1f ns/element-cycle\n",
+                     row.threads, row.build_s, warm_total, cycles, opt.repeat, row.ns);
         rows.push_back(row);
       }
+      sims.clear();
+      passes.clear();
       if (opt.threads.size() > 1) {
         all_deterministic = all_deterministic && case_deterministic;
         determinism.push_back(fmt::format("{} {}: {}", type, ne, case_deterministic ? "yes" : "no"));

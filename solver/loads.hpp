@@ -18,7 +18,7 @@ class ExternalLoads {
   /// (all parts when the list is empty).
   void setup(const Model& model, const std::function<NodeMasses(const std::vector<int>&)>& mass_of_parts);
 
-  /// Overwrites fext (3N) with the external forces at time t on configuration x.
+  /// Adds the external forces at time t on configuration x into fext (3N, zero on entry).
   void evaluate(double t, const double* x, double* fext) const;
 
   bool empty() const { return body_.empty() && point_.empty() && pressure_.empty(); }

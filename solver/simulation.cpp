@@ -13,7 +13,7 @@
 namespace hbm {
 
 namespace {
-constexpr std::size_t kNodeBlock = 4096;  // nodes per deterministic reduction slot
+constexpr std::size_t kNodeBlock = 1024;  // nodes per deterministic reduction slot
 // Below these sizes a cycle is a few microseconds and thread start-up and
 // barriers would cost more than they save; results do not depend on it.
 constexpr long kParallelElements = 2048;
@@ -143,9 +143,13 @@ void Simulation::report_inverted(const SolidBlock& block, int local, bool at_sta
 
 void Simulation::evaluate_forces(double dt_taken) {
   // External loads first, then element contributions in colour order.
-  std::fill(fext_.begin(), fext_.end(), 0.0);
+  // fext is zero here: the nodal update clears it after use (and it starts zero).
   loads_.evaluate(time_, x_.data(), fext_.data());
-  f_ = fext_;
+  const std::size_t n3 = f_.size();
+  const double* fe = fext_.data();
+  double* f = f_.data();
+#pragma omp parallel for schedule(static) if (n3 >= 3 * kParallelNodes)
+  for (std::size_t j = 0; j < n3; ++j) f[j] = fe[j];
   const NodeArrays nodes{x_.data(), v_.data(), x0_.data(), f_.data()};
   StepContext ctx;
   ctx.dt = dt_taken;
@@ -233,6 +237,7 @@ void Simulation::step() {
         // Work of f^n over the centred interval [t^{n-1/2}, t^{n+1/2}].
         const double dx = 0.5 * (dt_prev_ * vold + dt * vnew);
         w += fext_[j] * dx;
+        fext_[j] = 0.0;  // ready for the next evaluate_forces
         dmp -= fd * dx;
         accel[j] = a;
         v_[j] = vnew;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/aligned.hpp"
+
 #include "elements/solid_block.hpp"
 #include "solver/chunking.hpp"
 #include "solver/constraints.hpp"
@@ -107,7 +109,8 @@ class Simulation {
   std::vector<double> initial_steps_;  ///< per element (model order), undeformed, unscaled
   long num_elements_ = 0;
 
-  std::vector<double> x0_, x_, v_, f_, fext_, mass_;
+  std::vector<double> x0_, x_, v_, fext_, mass_;
+  AlignedVector<double> f_;  ///< 64-byte aligned: the chunk colouring is per cache line
   std::vector<std::vector<double>> volumes_;  ///< initial element volumes per block
   std::vector<double> accel_, work_slot_, damp_slot_;  ///< scratch of step()
   std::vector<double> damping_coef_;  ///< 3 per node (d * scale), empty without damping
