@@ -474,6 +474,11 @@ int run(int argc, char** argv) {
         omp_set_num_threads(opt.threads[ti]);
         passes[ti] = std::make_unique<ElementPass>(*sims[ti]);
         passes[ti]->run(*sims[ti]);
+        if (ti == 0) {
+          std::string sizes;
+          for (const auto& c : passes[ti]->schedule.colors) sizes += fmt::format(" {}", c.size());
+          std::fprintf(stderr, "  chunks per colour:%s\n", sizes.c_str());
+        }
       }
       for (int r = 0; r < opt.repeat; ++r)
         for (std::size_t ti = 0; ti < nthr; ++ti) {
