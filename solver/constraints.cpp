@@ -16,11 +16,19 @@ void Constraints::setup(const Model& model, std::size_t num_nodes) {
 
 double Constraints::apply(double t_n, double dt_center, double dt_prev, double dt_next, const double* x0,
                           const double* mass, const double* accel, double* x, double* v) {
-  for (int n : spc_nodes_) {
+  // SPC DOFs go back to their stored x^n exactly (x - dt v would differ from
+  // it by round-off, and a fixed node would creep).
+  if (spc_x_.empty()) {
+    spc_x_.resize(3 * spc_nodes_.size());
+    for (std::size_t s = 0; s < spc_nodes_.size(); ++s)
+      for (int i = 0; i < 3; ++i) spc_x_[3 * s + i] = x0[3 * static_cast<std::size_t>(spc_nodes_[s]) + i];
+  }
+  for (std::size_t s = 0; s < spc_nodes_.size(); ++s) {
+    const int n = spc_nodes_[s];
     for (int i = 0; i < 3; ++i) {
       if (!(spc_[n] & (1u << i))) continue;
       const std::size_t k = 3 * static_cast<std::size_t>(n) + i;
-      x[k] -= dt_next * v[k];  // back to x^n
+      x[k] = spc_x_[3 * s + i];
       v[k] = 0.0;
     }
   }
@@ -58,6 +66,10 @@ double Constraints::apply(double t_n, double dt_center, double dt_prev, double d
     v[k] = v_new;
     x[k] = xn + dt_next * v_new;
   }
+  // A prescribed motion may move an SPC DOF; it stays where it was left.
+  if (!motion_.empty())
+    for (std::size_t s = 0; s < spc_nodes_.size(); ++s)
+      for (int i = 0; i < 3; ++i) spc_x_[3 * s + i] = x[3 * static_cast<std::size_t>(spc_nodes_[s]) + i];
   return work;
 }
 

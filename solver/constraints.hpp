@@ -28,6 +28,7 @@ class Constraints {
  private:
   std::vector<std::uint8_t> spc_;   ///< DofBits per node (translations)
   std::vector<int> spc_nodes_;      ///< nodes with any translational SPC
+  std::vector<double> spc_x_;       ///< x^n of spc_nodes_ (3 each), from x0 at the first apply
   std::vector<std::uint8_t> held_;  ///< spc_ | active prescribed DOFs
   std::vector<PrescribedMotion> motion_;
   const Model* model_ = nullptr;

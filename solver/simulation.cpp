@@ -157,9 +157,14 @@ void Simulation::evaluate_forces(double dt_taken) {
   ctx.q1 = model_.control.q1;
   ctx.q2 = model_.control.q2;
   for (auto& r : chunk_results_) r = ChunkResult{};
+  // Static split of each colour's (ascending) chunk list: a thread works on
+  // the same region of the mesh in every colour and, with node numbering that
+  // follows element numbering, on the nodes it moved in the nodal update, so
+  // x, v and f stay in its own cache (dynamic scheduling cost 20-30 ns per
+  // element-cycle in cross-core traffic at 10k elements).
 #pragma omp parallel if (num_elements_ >= kParallelElements)
   for (const auto& color : schedule_.colors) {
-#pragma omp for schedule(dynamic, 4)
+#pragma omp for schedule(static)
     for (std::size_t k = 0; k < color.size(); ++k) {
       const Chunk& c = schedule_.chunks[color[k]];
       c.block->compute(c.begin, c.end, ctx, nodes, chunk_results_[color[k]]);

@@ -136,5 +136,24 @@ TEST(Gravity, DampedColumnSettlesToStaticDeflection) {
   EXPECT_GT(sim.energies().damping, 0.0);
 }
 
+// A fixed node stays exactly where it was defined: with the cantilever's
+// clamped end and thousands of vibrating cycles next to it, every SPC
+// coordinate must equal the deck's value bitwise (undoing x += dt v by
+// x -= dt v would let it creep by round-off).
+TEST(Constraints, SpcNodesStayBitwiseFixed) {
+  Model m = test::box_model(10, 2, 2, 10.0, 1.0, 1.0, test::elastic(7.85e-6, 210.0, 0.3), 1);
+  const std::vector<int> clamp = test::nodes_where(m, [](double x, double, double) { return x == 0.0; });
+  test::fix(m, clamp, kDofX | kDofY | kDofZ);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i)
+    m.initial_velocities.push_back({static_cast<int>(i), {0.3, -0.2, 1.0 * m.coordinates[3 * i] / 10.0}, {}});
+  m.control.end_cycle = 3000;
+  m.control.end_time = 1e9;
+  Simulation sim(m);
+  while (!sim.finished()) sim.step();
+  ASSERT_EQ(sim.cycle(), 3000);
+  for (int n : clamp)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(sim.coordinates()[3 * n + k], m.coordinates[3 * n + k]) << "node " << n;
+}
+
 }  // namespace
 }  // namespace hbm
