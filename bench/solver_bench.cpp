@@ -328,7 +328,7 @@ struct ElementPass {
     ctx.q2 = sim.model().control.q2;
 #pragma omp parallel
     for (const auto& color : schedule.colors) {
-#pragma omp for schedule(dynamic, 4)
+#pragma omp for schedule(static)
       for (std::size_t k = 0; k < color.size(); ++k) {
         const Chunk& c = schedule.chunks[color[k]];
         c.block->compute(c.begin, c.end, ctx, nodes, results[color[k]]);

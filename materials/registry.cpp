@@ -64,7 +64,66 @@ constexpr LawField kMooneyRivlinFields[] = {
     {2, "LCID", "curve id", "force vs gauge-length change; fitted by least squares when A = B = 0"},
 };
 
-constexpr std::array<LawInfo, 4> kLaws = {{
+constexpr LawField kNullFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "RO", kDens, "density, > 0 (the part's mass)"},
+    {1, "PC", "stress", "pressure cut-off (read; no equation of state, so no pressure)"},
+    {1, "MU", "stress*time", "viscosity coefficient (read; unused)"},
+    {1, "TEROD", "-", "relative volume for erosion in tension (read; unused)"},
+    {1, "CEROD", "-", "relative volume for erosion in compression (read; unused)"},
+    {1, "YM", "stress", "Young's modulus for the null shell's contact stiffness"},
+    {1, "PR", "-", "Poisson's ratio for the null shell's contact stiffness"},
+};
+
+constexpr LawField kFabricFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "RO", kDens, "density, > 0"},
+    {1, "EA", "stress", "Young's modulus in the a direction, > 0"},
+    {1, "EB", "stress", "Young's modulus in the b direction, > 0"},
+    {1, "PRBA", "-", "Poisson's ratio ba"},
+    {2, "GAB", "stress", "shear modulus ab, > 0"},
+    {2, "CSE", "-", "compressive stress elimination: 0 off, 1 on"},
+    {3, "AOPT", "-", "material axes option"},
+    {3, "FORM", "-", "formulation (0, 1, 12, 14 read; linear orthotropic kernel)"},
+};
+
+constexpr LawField kSpringElasticFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "K", "force/length", "stiffness (moment/rad for torsional springs), > 0"},
+};
+
+constexpr LawField kDamperViscousFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "DC", "force*time/length", "damping constant, > 0"},
+};
+
+constexpr LawField kSpringNonlinearElasticFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "LCD", "curve id", "force vs deflection (moment vs rotation)"},
+    {1, "LCR", "curve id", "optional scale factor vs deflection rate"},
+};
+
+constexpr LawField kSpringGeneralNonlinearFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "LCDL", "curve id", "loading force vs deflection"},
+    {1, "LCDU", "curve id", "unloading force vs deflection"},
+    {1, "BETA", "-", "hardening: 0 kinematic, 1 isotropic, between: mixed"},
+    {1, "TYI", "length", "initial yield deflection in tension"},
+    {1, "CYI", "length", "initial yield deflection in compression (<= 0)"},
+};
+
+constexpr LawField kCableFields[] = {
+    {1, "MID", "-", "material id"},
+    {1, "RO", kDens, "density (mass = RO * VOL of *SECTION_BEAM ELFORM 6)"},
+    {1, "E", "stress", "> 0: modulus, K = E A / L0; <= 0: LCID gives force vs engineering strain"},
+    {1, "LCID", "curve id", "force vs engineering strain (when E <= 0)"},
+    {1, "F0", "force", "initial tensile force"},
+    {1, "TMAXF0", "time", "time for which F0 is held"},
+    {1, "TRAMP", "time", "ramp time of F0"},
+    {1, "IREAD", "-", "1: optional card 2 follows"},
+};
+
+constexpr std::array<LawInfo, 11> kLaws = {{
     {"*MAT_ELASTIC", 1, Elastic::name,
      "Isotropic hypoelastic law: sigma += lambda tr(D dt) I + 2 mu D dt on the rotated stress.", kElasticFields},
     {"*MAT_VISCOELASTIC", 6, Viscoelastic::name,
@@ -75,9 +134,25 @@ constexpr std::array<LawInfo, 4> kLaws = {{
     {"*MAT_MOONEY-RIVLIN_RUBBER", 27, MooneyRivlin::name,
      "Compressible two-parameter Mooney-Rivlin rubber (LS-DYNA's form), optional fit of A, B to a uniaxial test.",
      kMooneyRivlinFields},
+    {"*MAT_NULL", 9, "null", "No stiffness: a contact skin or a mass carrier (shells; solids in a later issue).",
+     kNullFields, "*MAT_009", "shells"},
+    {"*MAT_FABRIC", 34, "fabric", "Orthotropic elastic fabric with compressive stress elimination (membranes).",
+     kFabricFields, "*MAT_034", "membranes"},
+    {"*MAT_SPRING_ELASTIC", 0, "spring_elastic", "Linear spring F = K dl.", kSpringElasticFields, "*MAT_S01",
+     "discrete elements"},
+    {"*MAT_DAMPER_VISCOUS", 0, "damper_viscous", "Linear damper F = DC dl/dt.", kDamperViscousFields, "*MAT_S02",
+     "discrete elements"},
+    {"*MAT_SPRING_NONLINEAR_ELASTIC", 0, "spring_nonlinear_elastic", "Nonlinear elastic spring F = LCD(dl).",
+     kSpringNonlinearElasticFields, "*MAT_S04", "discrete elements"},
+    {"*MAT_SPRING_GENERAL_NONLINEAR", 0, "spring_general_nonlinear",
+     "Nonlinear spring with separate loading and unloading curves.", kSpringGeneralNonlinearFields, "*MAT_S06",
+     "discrete elements"},
+    {"*MAT_CABLE_DISCRETE_BEAM", 71, "cable", "Tension-only cable with pre-tension (discrete beams ELFORM 6).",
+     kCableFields, "*MAT_071", "discrete beams"},
 }};
 
-static_assert(std::variant_size_v<SolidLaw> == kLaws.size());
+/// Laws 0..kSolidLaws-1 have a SolidLaw kernel (same position as in MaterialParams).
+constexpr std::size_t kSolidLaws = std::variant_size_v<SolidLaw>;
 static_assert(std::variant_size_v<MaterialParams> == kLaws.size());
 
 std::string context(const Model& model, const Material& mat, const LawInfo& info) {
@@ -95,7 +170,8 @@ const LawInfo* find_solid_law(std::string_view keyword) {
   if (keyword.ends_with(title)) keyword.remove_suffix(title.size());
   for (const LawInfo& row : kLaws) {
     char num[16];
-    std::snprintf(num, sizeof num, "*MAT_%03d", row.number);
+    if (row.alias[0] != '\0') std::snprintf(num, sizeof num, "%s", row.alias);
+    else std::snprintf(num, sizeof num, "*MAT_%03d", row.number);
     if (keyword == row.keyword || keyword == num) return &row;
   }
   return nullptr;
@@ -105,7 +181,10 @@ std::string solid_law_parameter_table_markdown() {
   std::string out;
   for (const LawInfo& row : kLaws) {
     char head[160];
-    std::snprintf(head, sizeof head, "### %s (%03d), `%s`\n\n", row.keyword, row.number, row.name);
+    if (row.alias[0] == 'S' || std::string_view(row.alias).starts_with("*MAT_S"))
+      std::snprintf(head, sizeof head, "### %s (%s), `%s`\n\n", row.keyword, row.alias + 5, row.name);
+    else
+      std::snprintf(head, sizeof head, "### %s (%03d), `%s`\n\n", row.keyword, row.number, row.name);
     out += head;
     out += row.description;
     out += "\n\n| Card | Field | Units | Meaning |\n| --- | --- | --- | --- |\n";
@@ -127,8 +206,10 @@ SolidLaw make_solid_law(const Model& model, const Material& mat, std::string& no
           else if constexpr (std::is_same_v<P, MatViscoelasticParams>) return Viscoelastic(p);
           else if constexpr (std::is_same_v<P, MatPiecewiseLinearPlasticityParams>)
             return PiecewiseLinearPlasticity(p, model);
-          else {
-            static_assert(std::is_same_v<P, MatMooneyRivlinParams>, "a MaterialParams alternative has no law");
+          else if constexpr (!std::is_same_v<P, MatMooneyRivlinParams>) {
+            throw std::invalid_argument(std::string("this material applies to ") + info.applies +
+                                        " only, not to solid elements");
+          } else {
             std::string n;
             MooneyRivlin law(p, model, &n);
             if (!n.empty()) note = context(model, mat, info) + ": " + n;

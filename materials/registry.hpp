@@ -40,9 +40,11 @@ struct LawInfo {
   const char* name = "";         ///< the law's `name` (e.g. "elastic")
   const char* description = "";  ///< one sentence
   std::span<const LawField> fields;
+  const char* alias = "";    ///< other keyword form ("*MAT_S01"); empty: "*MAT_%03d" of number
+  const char* applies = "solids, shells";  ///< element kinds the law acts on
 };
 
-/// The rows, in SolidLaw order.
+/// The rows, in MaterialParams order (the first variant_size<SolidLaw> have a solid kernel).
 std::span<const LawInfo> solid_law_table();
 
 /// The row for a keyword ("*MAT_ELASTIC", "*MAT_001", with or without _TITLE), or nullptr.

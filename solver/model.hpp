@@ -20,13 +20,11 @@
 #include <variant>
 #include <vector>
 
+#include "solver/model_structural.hpp"
+#include "solver/source_loc.hpp"
+
 namespace hbm {
 
-/// Where a card came from: index into Model::files and a 1-based line number.
-struct SourceLoc {
-  std::int32_t file = -1;
-  std::int32_t line = 0;
-};
 
 /// A load curve (*DEFINE_CURVE) with its offsets and scale factors already
 /// applied to the stored abscissa/ordinate, offsets first as LS-DYNA does:
@@ -109,9 +107,12 @@ struct MatMooneyRivlinParams {
 };
 
 /// *MAT_RIGID (020) and other laws read by later issues are added as new
-/// alternatives here.
-using MaterialParams = std::variant<MatElasticParams, MatViscoelasticParams, MatPiecewiseLinearPlasticityParams,
-                                    MatMooneyRivlinParams>;
+/// alternatives here. The continuum laws (solids, shells) come first; the
+/// spring, damper and cable laws only act on discrete elements.
+using MaterialParams =
+    std::variant<MatElasticParams, MatViscoelasticParams, MatPiecewiseLinearPlasticityParams, MatMooneyRivlinParams,
+                 MatNullParams, MatFabricParams, MatSpringElasticParams, MatDamperViscousParams,
+                 MatSpringNonlinearElasticParams, MatSpringGeneralNonlinearParams, MatCableDiscreteBeamParams>;
 
 struct Material {
   int id = 0;
@@ -141,13 +142,17 @@ struct Hourglass {
   SourceLoc loc;
 };
 
+/// Which section vector Part::section_index points into.
+enum class SectionKind : std::uint8_t { solid, shell, beam, discrete };
+
 struct Part {
   int id = 0;
   std::string title;
-  int section_index = -1;    ///< into Model::solid_sections
+  int section_index = -1;    ///< into Model::solid_sections, shell_sections, beam_sections or discrete_sections
   int material_index = -1;   ///< into Model::materials
   int hourglass_index = -1;  ///< into Model::hourglasses; -1: *CONTROL_HOURGLASS default
   SourceLoc loc;
+  SectionKind section_kind = SectionKind::solid;  ///< which vector section_index points into
 };
 
 // ------------------------------------------------------------------- elements
@@ -278,9 +283,17 @@ struct Model {
 
   std::vector<Part> parts;
   std::vector<SectionSolid> solid_sections;
+  std::vector<SectionShell> shell_sections;
+  std::vector<SectionBeam> beam_sections;
+  std::vector<SectionDiscrete> discrete_sections;
   std::vector<Material> materials;
   std::vector<Hourglass> hourglasses;
   SolidElements solids;
+  ShellElements shells;
+  BeamElements beams;
+  DiscreteElements discretes;
+  std::vector<NodalMass> nodal_masses;
+  std::vector<NodalInertia> nodal_inertias;
 
   std::vector<Curve> curves;
   std::vector<Table> tables;

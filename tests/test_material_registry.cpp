@@ -21,7 +21,9 @@ void expect_rows_match_variant(std::index_sequence<I...>) {
 }
 
 TEST(MaterialRegistry, RowsFollowTheSolidLawVariant) {
-  ASSERT_EQ(solid_law_table().size(), std::variant_size_v<SolidLaw>);
+  // One row per MaterialParams alternative; the first ones carry the solid kernels.
+  ASSERT_EQ(solid_law_table().size(), std::variant_size_v<MaterialParams>);
+  ASSERT_LE(std::variant_size_v<SolidLaw>, solid_law_table().size());
   expect_rows_match_variant(std::make_index_sequence<std::variant_size_v<SolidLaw>>{});
   for (const LawInfo& row : solid_law_table()) {
     EXPECT_FALSE(row.fields.empty()) << row.keyword;
@@ -40,6 +42,23 @@ TEST(MaterialRegistry, FindsLawsByKeywordOrNumber) {
   EXPECT_STREQ(find_solid_law("*MAT_MOONEY-RIVLIN_RUBBER")->name, "mooney_rivlin");
   EXPECT_EQ(find_solid_law("*MAT_006")->number, 6);
   EXPECT_EQ(find_solid_law("*MAT_RIGID"), nullptr);
+  EXPECT_STREQ(find_solid_law("*MAT_S01")->keyword, "*MAT_SPRING_ELASTIC");
+  EXPECT_STREQ(find_solid_law("*MAT_SPRING_ELASTIC")->keyword, "*MAT_SPRING_ELASTIC");
+  EXPECT_STREQ(find_solid_law("*MAT_071")->keyword, "*MAT_CABLE_DISCRETE_BEAM");
+}
+
+TEST(MaterialRegistry, DiscreteMaterialOnSolidsIsRejected) {
+  Model m;
+  Material mat;
+  mat.id = 7;
+  mat.keyword = "*MAT_SPRING_ELASTIC";
+  mat.params = MatSpringElasticParams{0, 10.0};
+  try {
+    make_solid_law(m, mat);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("discrete elements only"), std::string::npos) << e.what();
+  }
 }
 
 Material material(int id, MaterialParams p) {

@@ -1,0 +1,182 @@
+#pragma once
+// Model entities of the structural elements: shells, membranes, beams,
+// trusses, discrete springs and dampers, nodal masses and inertias, and the
+// material parameter sets used only by them. Included by solver/model.hpp;
+// same conventions (deck values after defaults, `_index` fields are vector
+// indices, -1 = none).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/source_loc.hpp"
+
+namespace hbm {
+
+// ------------------------------------------------------------ materials
+/// *MAT_NULL (009) on shells and solids: no deviatoric stiffness (a contact
+/// skin); PC, MU, TEROD, CEROD are read; without an equation of state it
+/// carries no stress at all.
+struct MatNullParams {
+  double rho = 0, pc = 0, mu = 0, terod = 0, cerod = 0, ym = 0, pr = 0;
+};
+
+/// *MAT_FABRIC (034) on membranes: orthotropic elastic fabric in the material
+/// (a, b) axes, compression eliminated (no compressive stress). EA, EB, PRBA,
+/// GAB; CSE 0: no compression elimination, 1: eliminated; EL, PRL, LRATIO,
+/// DAMP: liner (read); AOPT: material axes; FLC/FAC: airbag porosity (later
+/// issues); FORM 0, 1, 12, 14 are read, the kernel is the linear orthotropic
+/// one; X0/X1 (MAT_FABRIC_MAP) are not supported.
+struct MatFabricParams {
+  double rho = 0, ea = 0, eb = 0, ec = 0, prba = 0, prca = 0, prcb = 0;
+  double gab = 0, gbc = 0, gca = 0, cse = 0, el = 0, prl = 0, lratio = 0, damp = 0;
+  double aopt = 0, flc = 0, fac = 0, ela = 0, lnrc = 0, form = 0, fvopt = 0, tsrfac = 0;
+  int rgbrth = 0, a0ref = 0;
+  std::array<double, 3> a{1, 0, 0}, v{0, 0, 0}, d{0, 1, 0};  ///< AOPT vectors (A1-A3, V1-V3, D1-D3)
+  double beta = 0;
+};
+
+/// *MAT_SPRING_ELASTIC (S01): F = K dl (translational) or M = K dtheta.
+struct MatSpringElasticParams {
+  double rho = 0;  ///< always 0: springs take their mass from nodes or *ELEMENT_MASS
+  double k = 0;
+};
+
+/// *MAT_DAMPER_VISCOUS (S02): F = DC dl/dt.
+struct MatDamperViscousParams {
+  double rho = 0;
+  double dc = 0;
+};
+
+/// *MAT_SPRING_NONLINEAR_ELASTIC (S04): F = curve(dl) (LCD), optionally
+/// scaled by a rate curve (LCR, factor vs dl/dt).
+struct MatSpringNonlinearElasticParams {
+  double rho = 0;
+  int lcd_curve = -1, lcr_curve = -1;
+};
+
+/// *MAT_SPRING_GENERAL_NONLINEAR (S06): loading curve LCDL, unloading curve
+/// LCDU, hardening BETA, initial yield in tension TYI and compression CYI.
+struct MatSpringGeneralNonlinearParams {
+  double rho = 0;
+  int lcdl_curve = -1, lcdu_curve = -1;
+  double beta = 0, tyi = 0, cyi = 0;
+};
+
+/// *MAT_CABLE_DISCRETE_BEAM (071): tension-only cable, F = K max(dl - slack, 0)
+/// with K = E A / L0 (E > 0) or the load curve LCID (force vs engineering
+/// strain, E <= 0); F0 initial tension (pre-tension), TMAXF0, TRAMP, IREAD.
+struct MatCableDiscreteBeamParams {
+  double rho = 0, e = 0;
+  int lcid_curve = -1;
+  double f0 = 0, tmaxf0 = 0, tramp = 0;
+  int iread = 0, output = 0;
+};
+
+// ------------------------------------------------------------ sections
+/// *SECTION_SHELL.
+struct SectionShell {
+  int id = 0;
+  int elform = 2;  ///< 2 BT, 16 fully integrated, 4 C0 triangle, 5 membrane, 9 fully integrated membrane
+  double shrf = 1.0;  ///< shear correction factor (LS-DYNA default 1; 5/6 is usual)
+  int nip = 2;        ///< points through the thickness (0 -> 2; membranes use 1)
+  double propt = 1;
+  int qr = 0;         ///< QR/IRID: 0 Gauss, 1 trapezoidal; < 0 user rule (unsupported)
+  int icomp = 0;
+  int setyp = 1;
+  std::array<double, 4> t{0, 0, 0, 0};  ///< T1-T4 nodal thicknesses
+  double nloc = 0, marea = 0;
+  int idof = 0, edgset = 0;
+  SourceLoc loc;
+};
+
+/// *SECTION_BEAM. Card 2 depends on ELFORM: 1 (Hughes-Liu) TS1 TS2 TT1 TT2
+/// NSLOC NTLOC with CST 0 rectangular / 1 tubular (circular); 3 (truss) A;
+/// 6 (discrete beam) VOL INER CID CA OFFSET RRCON SRCON TRCON.
+struct SectionBeam {
+  int id = 0;
+  int elform = 1;
+  double shrf = 1.0;
+  int qr = 2;     ///< QR/IRID (Hughes-Liu integration rule)
+  int cst = 0;    ///< cross-section type: 0 rectangular, 1 tubular/circular, 2 arbitrary (unsupported)
+  int scoor = 0;  ///< discrete beam: coordinate update option
+  double nsm = 0;  ///< non-structural mass per length
+  // ELFORM 1
+  double ts1 = 0, ts2 = 0, tt1 = 0, tt2 = 0, nsloc = 0, ntloc = 0;
+  // ELFORM 3
+  double a = 0;  ///< truss cross-section area
+  double rampt = 0, stress = 0;
+  // ELFORM 6
+  double vol = 0, iner = 0, ca = 0, offset = 0;
+  int cid = 0;  ///< coordinate system id (0: global / nodes)
+  double rrcon = 0, srcon = 0, trcon = 0;
+  SourceLoc loc;
+};
+
+/// *SECTION_DISCRETE: DRO 0 translational, 1 torsional spring; KD dynamic
+/// magnification; V0 test velocity; CL clearance; FD failure deflection;
+/// CDL/TDL deflection limits in compression/tension.
+struct SectionDiscrete {
+  int id = 0;
+  int dro = 0;
+  double kd = 0, v0 = 0, cl = 0, fd = 0, cdl = 0, tdl = 0;
+  SourceLoc loc;
+};
+
+// ------------------------------------------------------------ elements
+/// *ELEMENT_SHELL (+_THICKNESS): 4 node indices; a triangle repeats n3 as n4.
+/// thickness[e] holds THIC1-4 of _THICKNESS (all 0: the section's T1-T4).
+struct ShellElements {
+  std::vector<int> id;
+  std::vector<int> part_index;
+  std::vector<std::array<int, 4>> nodes;
+  std::vector<std::array<double, 4>> thickness;
+  std::vector<SourceLoc> loc;
+  std::size_t size() const { return id.size(); }
+};
+
+/// *ELEMENT_BEAM: n1, n2 and the orientation node n3 (-1: none).
+struct BeamElements {
+  std::vector<int> id;
+  std::vector<int> part_index;
+  std::vector<std::array<int, 3>> nodes;
+  std::vector<SourceLoc> loc;
+  std::size_t size() const { return id.size(); }
+};
+
+/// *ELEMENT_DISCRETE: spring/damper between n1 and n2 (n2 = -1: grounded at
+/// the initial position of n1). VID orientation (0: along n1-n2), S force
+/// scale factor, PF print flag, OFFSET initial offset.
+struct DiscreteElements {
+  std::vector<int> id;
+  std::vector<int> part_index;
+  std::vector<std::array<int, 2>> nodes;
+  std::vector<int> vid;
+  std::vector<double> scale;
+  std::vector<double> offset;
+  std::vector<SourceLoc> loc;
+  std::size_t size() const { return id.size(); }
+};
+
+/// *ELEMENT_MASS (lumped mass on a node; _NODE_SET spreads it: PID not used).
+struct NodalMass {
+  int id = 0;
+  int node = -1;
+  double mass = 0;
+  SourceLoc loc;
+};
+
+/// *ELEMENT_INERTIA: translational mass and the inertia tensor at a node
+/// (global axes unless CID; only the isotropic part enters the lumped
+/// rotational mass of shell/beam nodes).
+struct NodalInertia {
+  int id = 0;
+  int node = -1;
+  double ixx = 0, ixy = 0, ixz = 0, iyy = 0, iyz = 0, izz = 0;
+  double mass = 0;
+  int cid = 0;
+  SourceLoc loc;
+};
+
+}  // namespace hbm
