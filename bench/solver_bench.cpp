@@ -311,7 +311,7 @@ struct ElementPass {
   AlignedVector<double> f;  // aligned like Simulation::f_
 
   explicit ElementPass(const Simulation& sim) {
-    std::vector<SolidBlock*> raw;
+    std::vector<ElementBlock*> raw;
     for (const auto& b : sim.blocks()) raw.push_back(b.get());
     schedule = make_chunk_schedule(raw, static_cast<int>(sim.num_nodes()), default_chunk_size(sim.num_elements()));
     results.resize(schedule.chunks.size());

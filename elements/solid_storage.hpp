@@ -19,6 +19,7 @@ class SolidBlockStorage : public SolidBlock {
   SolidBlockStorage(Law law, SolidFormulation f, int num_elements)
       : law_(std::move(law)), tdel_(law_deletion_step(law_)) {
     formulation = f;
+    npe = nodes_per_element(f);
     stress_.assign(static_cast<std::size_t>(num_elements) * NP, Sym6{});
     state_.assign(static_cast<std::size_t>(num_elements) * NP, law_.initial_state());
     energy_.assign(num_elements, 0.0);

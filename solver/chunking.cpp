@@ -13,9 +13,9 @@ int default_chunk_size(long num_elements) {
   return static_cast<int>(std::clamp<unsigned long>(std::bit_floor(target), 64, 4096));
 }
 
-ChunkSchedule make_chunk_schedule(const std::vector<SolidBlock*>& blocks, int num_nodes, int chunk_size) {
+ChunkSchedule make_chunk_schedule(const std::vector<ElementBlock*>& blocks, int num_nodes, int chunk_size) {
   ChunkSchedule s;
-  for (SolidBlock* b : blocks)
+  for (ElementBlock* b : blocks)
     for (int e = 0; e < b->size(); e += chunk_size) s.chunks.push_back({b, e, std::min(b->size(), e + chunk_size)});
 
   // Greedy colouring with a bit mask of the colours already touching each

@@ -6,13 +6,13 @@
 
 #include <vector>
 
-#include "elements/solid_block.hpp"
+#include "elements/element_block.hpp"
 
 namespace hbm {
 
 /// A contiguous range of block-local elements.
 struct Chunk {
-  SolidBlock* block = nullptr;
+  ElementBlock* block = nullptr;
   int begin = 0, end = 0;
 };
 
@@ -30,6 +30,6 @@ struct ChunkSchedule {
 int default_chunk_size(long num_elements);
 
 /// Splits blocks into chunks of at most chunk_size elements and colours them greedily.
-ChunkSchedule make_chunk_schedule(const std::vector<SolidBlock*>& blocks, int num_nodes, int chunk_size);
+ChunkSchedule make_chunk_schedule(const std::vector<ElementBlock*>& blocks, int num_nodes, int chunk_size);
 
 }  // namespace hbm

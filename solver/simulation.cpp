@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "solver/block_factory.hpp"
+#include "solver/structural_factory.hpp"
 
 namespace hbm {
 
@@ -30,6 +31,7 @@ Simulation::Simulation(const Model& model) : model_(model) {
   build_blocks();
   compute_masses();
   apply_mass_scaling();
+  structural_steps();
   constraints_.setup(model, n);
   loads_.setup(model, [this](const std::vector<int>& parts) {
     NodeMasses out;
@@ -44,6 +46,15 @@ Simulation::Simulation(const Model& model) : model_(model) {
         for (int a = 0; a < nn; ++a) m[b->conn[e * nn + a]] += me;
       }
     }
+    // Trusses (their own lumped mass) and, for loads on every part, nodal masses.
+    for (const auto& b : structural_) {
+      if (!parts.empty() && std::find(parts.begin(), parts.end(), b->part_index) == parts.end()) continue;
+      b->add_mass(x0_.data(), m.data(), nullptr);
+    }
+    if (parts.empty()) {
+      for (const NodalMass& nm : model_.nodal_masses) m[nm.node] += nm.mass;
+      for (const NodalInertia& ni : model_.nodal_inertias) m[ni.node] += ni.mass;
+    }
     for (std::size_t i = 0; i < m.size(); ++i)
       if (m[i] > 0.0) out.emplace_back(static_cast<int>(i), m[i]);
     return out;
@@ -52,9 +63,10 @@ Simulation::Simulation(const Model& model) : model_(model) {
   if (!model.damping.empty()) damping_coef_.assign(3 * n, 0.0);
   apply_initial_velocities();
 
-  std::vector<SolidBlock*> raw;
+  std::vector<ElementBlock*> raw;
   for (auto& b : blocks_) raw.push_back(b.get());
-  schedule_ = make_chunk_schedule(raw, static_cast<int>(n), default_chunk_size(static_cast<long>(model.solids.size())));
+  for (auto& b : structural_) raw.push_back(b.get());
+  schedule_ = make_chunk_schedule(raw, static_cast<int>(n), default_chunk_size(num_elements_));
   chunk_results_.resize(schedule_.chunks.size());
 
   // f^0 and dt^{1/2} from an element pass at rest (dt = 0).
@@ -79,10 +91,53 @@ void Simulation::build_blocks() {
     b->initial_steps(x0_.data(), dt);
     for (int e = 0; e < b->size(); ++e) initial_steps_[b->element_index[e]] = dt[e];
   }
+  structural_ = build_structural_blocks(model_, notes_);
+  bool rotations = false;
+  for (auto& b : structural_) {
+    b->initialize(x0_.data());
+    num_elements_ += b->size();
+    rotations = rotations || b->rotational();
+  }
+  if (rotations) {
+    w_.assign(3 * num_nodes(), 0.0);
+    mom_.assign(3 * num_nodes(), 0.0);
+    inertia_.assign(num_nodes(), 0.0);
+  }
+}
+
+// Stable steps of the structural elements, which may depend on the final
+// nodal masses (springs); a spring or damper on a node without mass cannot move.
+void Simulation::structural_steps() {
+  structural_steps_.resize(structural_.size());
+  std::vector<std::uint8_t> fixed(num_nodes(), 0);  // all translations held by SPC
+  for (const Spc& sp : model_.spcs) fixed[sp.node] |= sp.dofs & (kDofX | kDofY | kDofZ);
+  for (std::size_t bi = 0; bi < structural_.size(); ++bi) {
+    const auto& b = structural_[bi];
+    for (int e = 0; e < b->size(); ++e)
+      for (int a = 0; a < b->npe; ++a)
+        if (!(mass_[b->conn[e * b->npe + a]] > 0.0) && fixed[b->conn[e * b->npe + a]] != (kDofX | kDofY | kDofZ)) {
+          const int node = b->conn[e * b->npe + a];
+          const bool discrete = b->kind == StructuralKind::discrete;
+          const int ei = b->element_index[e];
+          throw SetupError(fmt::format(
+              "{}: {} {} (part {}): node {} has no mass (give it mass with *ELEMENT_MASS or attach it to elements)",
+              model_.where(discrete ? model_.discretes.loc[ei] : model_.beams.loc[ei]),
+              discrete ? "*ELEMENT_DISCRETE" : "*ELEMENT_BEAM", discrete ? model_.discretes.id[ei] : model_.beams.id[ei],
+              model_.parts[b->part_index].id, model_.node_ids[node]));
+        }
+    b->initial_steps(x0_.data(), mass_.data(), inertia_.empty() ? nullptr : inertia_.data(), structural_steps_[bi]);
+  }
 }
 
 void Simulation::compute_masses() {
   mass_.assign(num_nodes(), 0.0);
+  for (const auto& b : structural_) b->add_mass(x0_.data(), mass_.data(), inertia_.empty() ? nullptr : inertia_.data());
+  for (const NodalMass& nm : model_.nodal_masses) mass_[nm.node] += nm.mass;
+  for (const NodalInertia& ni : model_.nodal_inertias) {
+    mass_[ni.node] += ni.mass;
+    // Deformable nodes carry a scalar rotational inertia: the mean of the diagonal.
+    if (!inertia_.empty()) inertia_[ni.node] += (ni.ixx + ni.iyy + ni.izz) / 3.0;
+  }
   for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
     const auto& b = blocks_[bi];
     const std::vector<double>& vol = volumes_[bi];
@@ -130,8 +185,17 @@ void Simulation::apply_initial_velocities() {
   energies_.initial = energies_.kinetic;
 }
 
-void Simulation::report_inverted(const SolidBlock& block, int local, bool at_start) const {
-  const int e = block.element_index[local];
+void Simulation::report_inverted(const ElementBlock& eb, int local, bool at_start) const {
+  const int e = eb.element_index[local];
+  const auto* solid = dynamic_cast<const SolidBlock*>(&eb);
+  if (!solid) {  // a truss whose length vanished
+    const std::string msg = fmt::format("{}: *ELEMENT_BEAM {} (part {}) has zero length at t = {:.6g} (cycle {})",
+                                        model_.where(model_.beams.loc[e]), model_.beams.id[e],
+                                        model_.parts[eb.part_index].id, time_, cycle_);
+    if (at_start) throw SetupError(msg);
+    throw SolverError(msg);
+  }
+  const SolidBlock& block = *solid;
   const Part& part = model_.parts[block.part_index];
   const std::string msg =
       fmt::format("{}: *ELEMENT_SOLID {} (part {}) has {} volume {}", model_.where(model_.solids.loc[e]),
@@ -150,7 +214,9 @@ void Simulation::evaluate_forces(double dt_taken) {
   double* f = f_.data();
 #pragma omp parallel for schedule(static) if (n3 >= 3 * kParallelNodes)
   for (std::size_t j = 0; j < n3; ++j) f[j] = fe[j];
-  const NodeArrays nodes{x_.data(), v_.data(), x0_.data(), f_.data()};
+  if (!mom_.empty()) std::fill(mom_.begin(), mom_.end(), 0.0);
+  const NodeArrays nodes{x_.data(), v_.data(), x0_.data(), f_.data(), w_.empty() ? nullptr : w_.data(),
+                         mom_.empty() ? nullptr : mom_.data()};
   StepContext ctx;
   ctx.dt = dt_taken;
   ctx.time = time_;
@@ -252,6 +318,13 @@ void Simulation::step() {
     work_slot[s] = w;
     damp_slot[s] = dmp;
   }
+  // Rotational DOFs: w^{n+1/2} = w^{n-1/2} + dt^n M^n / I (scalar lumped inertia).
+  if (!w_.empty())
+    for (std::size_t i = 0; i < n; ++i) {
+      const double I = inertia_[i];
+      if (!(I > 0.0)) continue;
+      for (int k = 0; k < 3; ++k) w_[3 * i + k] += dtc * mom_[3 * i + k] / I;
+    }
   energies_.external_work += std::accumulate(work_slot_.begin(), work_slot_.end(), 0.0);
   energies_.damping += std::accumulate(damp_slot_.begin(), damp_slot_.end(), 0.0);
   energies_.external_work +=
@@ -306,6 +379,14 @@ void Simulation::update_kinetic_energy() {
       ke += 0.5 * m * vn * vnext;
     }
   }
+  for (std::size_t i = 0; i < inertia_.size(); ++i) {
+    const double I = inertia_[i];
+    if (!(I > 0.0)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const double wn = w_[3 * i + k];
+      ke += 0.5 * I * wn * (wn + dtc * mom_[3 * i + k] / I);
+    }
+  }
   energies_.kinetic = ke;
 }
 
@@ -322,6 +403,17 @@ std::vector<ElementStep> Simulation::smallest_steps(std::size_t count) const {
     const int e = order[i];
     out.push_back({model_.solids.id[e], model_.parts[model_.solids.part_index[e]].id, initial_steps_[e]});
   }
+  for (std::size_t bi = 0; bi < structural_.size(); ++bi) {
+    const auto& b = structural_[bi];
+    const bool discrete = b->kind == StructuralKind::discrete;
+    for (int e = 0; e < b->size(); ++e) {
+      const int ei = b->element_index[e];
+      out.push_back({discrete ? model_.discretes.id[ei] : model_.beams.id[ei], model_.parts[b->part_index].id,
+                     structural_steps_[bi][e], discrete ? "*ELEMENT_DISCRETE" : "*ELEMENT_BEAM"});
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const ElementStep& a, const ElementStep& b) { return a.dt < b.dt; });
+  if (out.size() > count) out.resize(count);
   return out;
 }
 
@@ -329,6 +421,8 @@ std::size_t Simulation::state_bytes() const {
   std::size_t b = (x0_.size() + x_.size() + v_.size() + f_.size() + fext_.size() + mass_.size() + damping_coef_.size()) *
                   sizeof(double);
   for (const auto& blk : blocks_) b += blk->bytes();
+  for (const auto& blk : structural_) b += blk->bytes();
+  b += (w_.size() + mom_.size() + inertia_.size()) * sizeof(double);
   return b;
 }
 

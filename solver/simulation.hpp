@@ -16,6 +16,7 @@
 #include "solver/aligned.hpp"
 
 #include "elements/solid_block.hpp"
+#include "elements/structural_block.hpp"
 #include "solver/chunking.hpp"
 #include "solver/constraints.hpp"
 #include "solver/loads.hpp"
@@ -52,6 +53,7 @@ struct Energies {
 struct ElementStep {
   int element_id = 0, part_id = 0;
   double dt = 0;
+  const char* keyword = "*ELEMENT_SOLID";
 };
 
 class Simulation {
@@ -83,6 +85,13 @@ class Simulation {
   void integer_time_kinematics(std::vector<double>& v, std::vector<double>& a) const;
   const std::vector<double>& nodal_mass() const { return mass_; }
   const std::vector<std::unique_ptr<SolidBlock>>& blocks() const { return blocks_; }
+  /// Trusses, discrete springs and dampers (and later shells and beams).
+  const std::vector<std::unique_ptr<StructuralBlock>>& structural_blocks() const { return structural_; }
+  /// Whether the model has rotational DOFs (then angular_velocities() is 3 per node).
+  bool has_rotations() const { return !w_.empty(); }
+  const std::vector<double>& angular_velocities() const { return w_; }
+  /// Lumped rotational inertia per node (empty without rotational DOFs).
+  const std::vector<double>& rotational_inertia() const { return inertia_; }
   double total_mass() const;
   double added_mass() const { return added_mass_total_; }
   /// (part id, added mass) for parts that received mass scaling.
@@ -96,14 +105,17 @@ class Simulation {
  private:
   void build_blocks();
   void compute_masses();
+  void structural_steps();
   void apply_mass_scaling();
   void apply_initial_velocities();
   void evaluate_forces(double dt_taken);
   void choose_next_dt(double dt_elements);
-  [[noreturn]] void report_inverted(const SolidBlock& block, int local, bool at_start) const;
+  [[noreturn]] void report_inverted(const ElementBlock& block, int local, bool at_start) const;
 
   const Model& model_;
   std::vector<std::unique_ptr<SolidBlock>> blocks_;
+  std::vector<std::unique_ptr<StructuralBlock>> structural_;
+  std::vector<std::vector<double>> structural_steps_;  ///< initial stable steps per structural block
   ChunkSchedule schedule_;
   std::vector<ChunkResult> chunk_results_;
   std::vector<double> initial_steps_;  ///< per element (model order), undeformed, unscaled
@@ -114,6 +126,8 @@ class Simulation {
   std::vector<std::vector<double>> volumes_;  ///< initial element volumes per block
   std::vector<double> accel_, work_slot_, damp_slot_;  ///< scratch of step()
   std::vector<double> damping_coef_;  ///< 3 per node (d * scale), empty without damping
+  std::vector<double> w_, inertia_;   ///< angular velocity (3 per node) and rotational inertia; empty without rotations
+  AlignedVector<double> mom_;         ///< moment accumulator (3 per node), like f_
   Constraints constraints_;
   ExternalLoads loads_;
 

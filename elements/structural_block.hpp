@@ -1,0 +1,46 @@
+#pragma once
+// Element blocks other than solids: trusses, discrete springs and dampers,
+// and (through the same interface) shells and beams. Unlike a solid block
+// such a block computes its own nodal masses and rotational inertias, and its
+// stable step may depend on the nodal masses (springs have no mass).
+
+#include <string>
+#include <vector>
+
+#include "elements/element_block.hpp"
+
+namespace hbm {
+
+/// What kind of structural element a block holds (for messages and output).
+enum class StructuralKind { truss, discrete, shell, beam };
+
+class StructuralBlock : public ElementBlock {
+ public:
+  /// Stores the reference geometry (after conn is set).
+  virtual void initialize(const double* x0) = 0;
+
+  /// Adds the block's lumped nodal masses (and rotational inertias when
+  /// `inertia` is not null) at the reference geometry.
+  virtual void add_mass(const double* x0, double* mass, double* inertia) const = 0;
+
+  /// Stable steps at the reference geometry given the final nodal masses
+  /// (and inertias, null without rotational DOFs), per block-local element.
+  /// A block whose step depends on the masses keeps what it needs.
+  virtual void initial_steps(const double* x0, const double* mass, const double* inertia, std::vector<double>& dt) = 0;
+
+  /// Whether the elements act on rotational DOFs (moments, angular velocity).
+  virtual bool rotational() const { return false; }
+
+  /// Per element: the scalar result written to states.h5 (axial force for
+  /// trusses and springs), E values.
+  virtual void output(std::vector<double>& value) const = 0;
+  /// The name of that result ("axial_force").
+  virtual const char* output_name() const = 0;
+
+  /// Bytes of per-element state owned by the block.
+  virtual std::size_t bytes() const = 0;
+
+  StructuralKind kind = StructuralKind::truss;
+};
+
+}  // namespace hbm

@@ -1,0 +1,129 @@
+#include "solver/structural_factory.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+
+#include "elements/discrete.hpp"
+#include "elements/truss.hpp"
+#include "solver/simulation.hpp"
+
+namespace hbm {
+
+namespace {
+
+[[noreturn]] void reject(const Model& m, SourceLoc loc, const std::string& what) {
+  throw SetupError(fmt::format("{}: {}", m.where(loc), what));
+}
+
+std::string material_name(const Material& mat) {
+  return fmt::format("{} {}", mat.keyword.empty() ? "*MAT" : mat.keyword, mat.id);
+}
+
+std::unique_ptr<StructuralBlock> make_truss(const Model& m, const Part& part, const SectionBeam& sec, int n) {
+  const Material& mat = m.materials[part.material_index];
+  const auto* el = std::get_if<MatElasticParams>(&mat.params);
+  if (!el)
+    reject(m, mat.loc, fmt::format("{} on truss part {}: trusses (*SECTION_BEAM ELFORM 3) support *MAT_ELASTIC only",
+                                   material_name(mat), part.id));
+  if (!(sec.a > 0.0)) reject(m, sec.loc, fmt::format("*SECTION_BEAM {}: field A: truss area must be > 0", sec.id));
+  return std::make_unique<TrussBlock>(el->rho, el->E, sec.a, n);
+}
+
+DiscreteLaw discrete_law(const Model& m, const Part& part) {
+  const Material& mat = m.materials[part.material_index];
+  if (const auto* p = std::get_if<MatSpringElasticParams>(&mat.params)) return SpringElastic{p->k};
+  if (const auto* p = std::get_if<MatDamperViscousParams>(&mat.params)) return DamperViscous{p->dc};
+  if (const auto* p = std::get_if<MatSpringNonlinearElasticParams>(&mat.params)) {
+    SpringNonlinearElastic s;
+    s.f = SpringCurve(m.curves[p->lcd_curve]);
+    if (p->lcr_curve >= 0) s.rate_factor = SpringCurve(m.curves[p->lcr_curve]), s.has_rate = true;
+    return s;
+  }
+  if (const auto* p = std::get_if<MatSpringGeneralNonlinearParams>(&mat.params)) {
+    // Without an unloading curve and yield the law is nonlinear elastic on LCDL.
+    if ((p->lcdu_curve >= 0 && p->lcdu_curve != p->lcdl_curve) || p->beta != 0.0 || p->tyi != 0.0 || p->cyi != 0.0)
+      reject(m, mat.loc, fmt::format("{}: fields LCDU/BETA/TYI/CYI: hysteresis (unloading curve, yield) is not "
+                                     "implemented; only the elastic form (LCDL alone) is",
+                                     material_name(mat)));
+    SpringNonlinearElastic s;
+    s.f = SpringCurve(m.curves[p->lcdl_curve]);
+    return s;
+  }
+  reject(m, mat.loc, fmt::format("{} on discrete part {}: *ELEMENT_DISCRETE supports *MAT_SPRING_ELASTIC, "
+                                 "*MAT_DAMPER_VISCOUS, *MAT_SPRING_NONLINEAR_ELASTIC and *MAT_SPRING_GENERAL_NONLINEAR",
+                                 material_name(mat), part.id));
+}
+
+std::unique_ptr<StructuralBlock> make_discrete(const Model& m, const Part& part, const std::vector<int>& elems) {
+  const SectionDiscrete& sec = m.discrete_sections[part.section_index];
+  auto field = [&](const char* name, double v) {
+    if (v != 0.0)
+      reject(m, sec.loc, fmt::format("*SECTION_DISCRETE {}: field {} = {:g} is not implemented (must be 0)", sec.id,
+                                     name, v));
+  };
+  if (sec.dro != 0)
+    reject(m, sec.loc, fmt::format("*SECTION_DISCRETE {}: field DRO: torsional springs (DRO 1) are not implemented", sec.id));
+  field("KD", sec.kd);
+  field("CL", sec.cl);
+  field("CDL", sec.cdl);
+  field("TDL", sec.tdl);
+  const DiscreteElements& d = m.discretes;
+  std::vector<double> scale, offset;
+  std::vector<std::uint8_t> grounded;
+  for (int e : elems) {
+    if (d.vid[e] != 0)
+      reject(m, d.loc[e], fmt::format("*ELEMENT_DISCRETE {}: field VID: orientation vectors are not implemented", d.id[e]));
+    scale.push_back(d.scale[e]);
+    offset.push_back(d.offset[e]);
+    grounded.push_back(d.nodes[e][1] < 0 ? 1 : 0);
+  }
+  return std::visit(
+      [&](const auto& law) -> std::unique_ptr<StructuralBlock> {
+        using L = std::decay_t<decltype(law)>;
+        return std::make_unique<DiscreteBlock<L>>(law, scale, offset, grounded, sec.fd);
+      },
+      discrete_law(m, part));
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<StructuralBlock>> build_structural_blocks(const Model& m, std::vector<std::string>& notes) {
+  (void)notes;
+  std::vector<std::unique_ptr<StructuralBlock>> blocks;
+  if (!m.shells.id.empty())
+    reject(m, m.shells.loc[0], fmt::format("*ELEMENT_SHELL {}: shell elements are read but not yet computed by the solver",
+                                           m.shells.id[0]));
+  // Beams: trusses only for now; one block per part.
+  std::map<int, std::vector<int>> beam_parts, discrete_parts;
+  for (std::size_t e = 0; e < m.beams.size(); ++e) beam_parts[m.beams.part_index[e]].push_back(static_cast<int>(e));
+  for (std::size_t e = 0; e < m.discretes.size(); ++e)
+    discrete_parts[m.discretes.part_index[e]].push_back(static_cast<int>(e));
+  for (const auto& [pi, elems] : beam_parts) {
+    const Part& part = m.parts[pi];
+    const SectionBeam& sec = m.beam_sections[part.section_index];
+    if (sec.elform != 3)
+      reject(m, sec.loc, fmt::format("*SECTION_BEAM {}: field ELFORM: ELFORM {} is read but not yet computed by the solver "
+                                     "(trusses, ELFORM 3, are)",
+                                     sec.id, sec.elform));
+    auto b = make_truss(m, part, sec, static_cast<int>(elems.size()));
+    b->part_index = pi;
+    b->element_index = elems;
+    for (int e : elems) b->conn.push_back(m.beams.nodes[e][0]), b->conn.push_back(m.beams.nodes[e][1]);
+    blocks.push_back(std::move(b));
+  }
+  for (const auto& [pi, elems] : discrete_parts) {
+    auto b = make_discrete(m, m.parts[pi], elems);
+    b->part_index = pi;
+    b->element_index = elems;
+    for (int e : elems) {
+      const auto& nd = m.discretes.nodes[e];
+      b->conn.push_back(nd[0]);
+      b->conn.push_back(nd[1] >= 0 ? nd[1] : nd[0]);  // grounded: n1 twice (the colouring sees one node)
+    }
+    blocks.push_back(std::move(b));
+  }
+  return blocks;
+}
+
+}  // namespace hbm
