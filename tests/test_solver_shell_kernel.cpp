@@ -417,6 +417,29 @@ TEST(ShellKernel, StiffnessHourglassStoresForceAndEnergyOfTheMode) {
   EXPECT_NEAR(f.fx[0], hg[3], 2e-5 * hg[3]);
 }
 
+TEST(ShellKernel, ViscousHourglassForceIsRateTimesStiffnessTimesStepLength) {
+  // IHQ 1-3: Q = r (L_s / c) q; nothing stored. Out-of-plane w mode v_z = h on a unit square.
+  const double X[4] = {0, 1, 1, 0}, Y[4] = {0, 0, 1, 1};
+  ShellNodes n{};
+  for (int I = 0; I < 4; ++I) n.x[I] = X[I], n.y[I] = Y[I], n.vz[I] = 0.01 * kHourglassVector[I];
+  for (int ihq : {0, 1, 2, 3}) {
+    const ShellParams p = steel_params(2, ihq);
+    double sigma[10] = {}, hg[5] = {};
+    ShellElasticLaw::State st[2];
+    ShellForces f;
+    const double dt = 0.0;  // forces at exactly the square (no mid-step shift)
+    const StepResult res = bt_step(n, p, ShellElasticLaw{kE, kNu}, dt, sigma, st, hg, f);
+    ASSERT_TRUE(res.ok);
+    const double G = kE / (2 * (1 + kNu)), c = plate_wave_speed(kE, kNu, kRho);
+    const double rw = p.qm * p.shear_factor * G * 2.0 / 12.0;  // t = 1, B.B = 2
+    const double Q = rw * (1.0 / c) * 4 * 0.01;                  // L_s = 1, q_w = gamma.h 0.01 = 0.04
+    for (int I = 0; I < 4; ++I) EXPECT_NEAR(f.fz[I], kHourglassVector[I] * Q, 1e-14 * Q);  // ulp-level
+    for (double q : hg) EXPECT_EQ(q, 0.0);
+    EXPECT_EQ(res.hourglass_energy, 0.0);  // dt = 0
+    for (double s : sigma) EXPECT_EQ(s, 0.0);
+  }
+}
+
 // ---------------------------------------------------------------- time step and mass
 
 TEST(ShellKernel, CriticalStepIsCharacteristicLengthOverPlateWaveSpeed) {
@@ -501,7 +524,7 @@ TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
   const double omega1 = 1.875 * 1.875 * std::sqrt(EI / (kRho * b * t * Lb * Lb * Lb * Lb));
   const double alpha = 2.0 * omega1;
   const int steps = static_cast<int>(12.0 * 2.0 * M_PI / omega1 / dt);  // 12 periods of the first mode
-  double tip = 0.0, tip_v = 0.0;
+  double tip = 0.0, tip_v = 0.0, eint = 0.0, ehg = 0.0;
   for (int s = 0; s < steps; ++s) {
     std::fill(f.begin(), f.end(), 0.0);
     std::fill(m.begin(), m.end(), 0.0);
@@ -509,7 +532,8 @@ TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
       ShellNodes sn;
       gather(e, sn);
       ShellForces fe;
-      bt_step(sn, p, law, dt, &sigma[10 * e], &st[2 * e], &hg[5 * e], fe);
+      const StepResult r = bt_step(sn, p, law, dt, &sigma[10 * e], &st[2 * e], &hg[5 * e], fe);
+      eint += r.internal_energy, ehg += r.hourglass_energy;
       for (int I = 0; I < 4; ++I) {
         const int a = conn[e][I];
         f[3 * a] -= fe.fx[I], f[3 * a + 1] -= fe.fy[I], f[3 * a + 2] -= fe.fz[I];
@@ -535,9 +559,15 @@ TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
   // int (L-x)^2 gives 1 - 1/(4 N^2) = 0.9975 of the beam deflection; the brief's
   // 3 % bounds that, the hourglass stiffness and the plate/beam (anticlastic) difference.
   EXPECT_NEAR(tip / expected, 1.0, 0.03) << "tip " << tip << " expected " << expected;
+  // At rest the stored energy (internal + hourglass) is the elastic work P tip / 2
+  // (the damper took the other half); 1 % covers the residual motion and the
+  // O(dt) mismatch of mid-step energy and end-of-step forces.
+  EXPECT_NEAR((eint + ehg) / (0.5 * P * tip), 1.0, 0.01);
+  EXPECT_LT(ehg, 0.01 * eint);  // the bending of a strip excites hourglass modes only weakly
   RecordProperty("tip_ratio", std::to_string(tip / expected));
-  std::printf("cantilever: tip %.6g mm, PL^3/(3EI) %.6g mm, ratio %.5f, %d steps of %.3g ms\n", tip, expected,
-              tip / expected, steps, dt);
+  std::printf("cantilever: tip %.6g mm, PL^3/(3EI) %.6g mm, ratio %.5f, %d steps of %.3g ms, E_int %.6g, E_hg %.3g, "
+              "P tip/2 %.6g kN mm\n",
+              tip, expected, tip / expected, steps, dt, eint, ehg, 0.5 * P * tip);
 }
 
 }  // namespace
