@@ -481,13 +481,17 @@ TEST(ShellKernel, LumpedMassSumsToTheElementMass) {
 
 // ---------------------------------------------------------------- explicit cantilever
 
-TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
-  // Strip L x b x t clamped at x = 0 (translations and rotations), tip load P
-  // in z shared by the two tip nodes; 10 x 1 BT elements, IHQ 4, QM 0.1;
-  // central differences with mass-proportional damping near critical for the
-  // first mode, run to a static state. Shear deformation P L/(k G A) is
-  // 1e-4 of the bending deflection at L/t = 100; P is small enough for the
-  // deflection (0.2 % of L) to stay linear.
+struct CantileverResult {
+  double tip, tip_v, expected, omega1, eint, ehg, work;  // work = P tip / 2
+};
+
+// Strip L x b x t clamped at x = 0 (translations and rotations), tip load P
+// in z shared by the two tip nodes; 10 x 1 BT elements with hourglass type
+// ihq, QM 0.1; central differences with mass-proportional damping at critical
+// for the first mode, run for 12 of its periods to a static state. Shear
+// deformation P L/(k G A) is 1e-4 of the bending deflection at L/t = 100; P
+// is small enough for the deflection (0.2 % of L) to stay linear.
+CantileverResult run_cantilever(int ihq) {
   const int N = 10;
   const double Lb = 100.0, b = 10.0, t = 1.0, P = 1e-4;  // mm, kN
   const int nn = 2 * (N + 1);
@@ -497,7 +501,7 @@ TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
     for (int j = 0; j < 2; ++j) x[3 * (2 * i + j)] = Lb * i / N, x[3 * (2 * i + j) + 1] = b * j;
   std::vector<std::array<int, 4>> conn(N);
   for (int e = 0; e < N; ++e) conn[e] = {2 * e, 2 * e + 2, 2 * e + 3, 2 * e + 1};
-  const ShellParams p{t, 2, false, 5.0 / 6.0, 4, 0.1, kRho};
+  const ShellParams p{t, 2, false, 5.0 / 6.0, ihq, 0.1, kRho};
   const ShellElasticLaw law{kE, kNu};
   std::vector<double> sigma(N * 2 * 5, 0.0), hg(N * 5, 0.0);
   std::vector<ShellElasticLaw::State> st(N * 2);
@@ -553,21 +557,34 @@ TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
     tip_v = 0.5 * (v[3 * (2 * N) + 2] + v[3 * (2 * N + 1) + 2]);
   }
   const double expected = P * Lb * Lb * Lb / (3.0 * EI);
+  std::printf("cantilever IHQ %d: tip %.6g mm, PL^3/(3EI) %.6g mm, ratio %.5f, %d steps of %.3g ms, E_int %.6g, "
+              "E_hg %.3g, P tip/2 %.6g kN mm\n",
+              ihq, tip, expected, tip / expected, steps, dt, eint, ehg, 0.5 * P * tip);
+  return {tip, tip_v, expected, omega1, eint, ehg, 0.5 * P * tip};
+}
+
+TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithStiffnessHourglass) {
+  const CantileverResult r = run_cantilever(4);
   // Quasi-static: the remaining tip velocity moves the tip by < 0.1 % per 1/omega_1.
-  EXPECT_LT(std::abs(tip_v) / omega1, 1e-3 * expected);
+  EXPECT_LT(std::abs(r.tip_v) / r.omega1, 1e-3 * r.expected);
   // One-point elements carry the centre moment: the midpoint rule on
   // int (L-x)^2 gives 1 - 1/(4 N^2) = 0.9975 of the beam deflection; the brief's
   // 3 % bounds that, the hourglass stiffness and the plate/beam (anticlastic) difference.
-  EXPECT_NEAR(tip / expected, 1.0, 0.03) << "tip " << tip << " expected " << expected;
+  EXPECT_NEAR(r.tip / r.expected, 1.0, 0.03);
   // At rest the stored energy (internal + hourglass) is the elastic work P tip / 2
   // (the damper took the other half); 1 % covers the residual motion and the
   // O(dt) mismatch of mid-step energy and end-of-step forces.
-  EXPECT_NEAR((eint + ehg) / (0.5 * P * tip), 1.0, 0.01);
-  EXPECT_LT(ehg, 0.01 * eint);  // the bending of a strip excites hourglass modes only weakly
-  RecordProperty("tip_ratio", std::to_string(tip / expected));
-  std::printf("cantilever: tip %.6g mm, PL^3/(3EI) %.6g mm, ratio %.5f, %d steps of %.3g ms, E_int %.6g, E_hg %.3g, "
-              "P tip/2 %.6g kN mm\n",
-              tip, expected, tip / expected, steps, dt, eint, ehg, 0.5 * P * tip);
+  EXPECT_NEAR((r.eint + r.ehg) / r.work, 1.0, 0.01);
+  EXPECT_LT(r.ehg, 0.01 * r.eint);  // the bending of a strip excites hourglass modes only weakly
+  RecordProperty("tip_ratio", std::to_string(r.tip / r.expected));
+}
+
+TEST(ShellCantilever, TipDeflectionMatchesBeamTheoryWithViscousHourglass) {
+  const CantileverResult r = run_cantilever(1);
+  EXPECT_LT(std::abs(r.tip_v) / r.omega1, 1e-3 * r.expected);  // as above
+  EXPECT_NEAR(r.tip / r.expected, 1.0, 0.03);                   // as above; viscous forms add no static stiffness
+  EXPECT_NEAR(r.eint / r.work, 1.0, 0.01);                      // stored energy; hourglass energy is dissipated
+  RecordProperty("tip_ratio", std::to_string(r.tip / r.expected));
 }
 
 }  // namespace
