@@ -42,7 +42,7 @@ struct ShellParams {
   int nip;              ///< points through the thickness (Gauss 1..10, Lobatto 2..10)
   bool lobatto;         ///< Lobatto rule (*CONTROL_SHELL INTGRD 1) instead of Gauss
   double shear_factor;  ///< SHRF, scales the transverse shear strain rates (5/6 usual)
-  int ihq;              ///< hourglass type: 0-3 viscous, 4-5 stiffness
+  int ihq;              ///< hourglass type: 0-3 viscous, 4-5 stiffness (the caller rejects others)
   double qm;            ///< hourglass coefficient QM (LS-DYNA default 0.1)
   double rho;           ///< density
 };
@@ -180,6 +180,13 @@ inline Rates strain_rates(const Geometry& g, const LocalVelocities& l) {
   r.ds[0] = 0.5 * (r.ds[0] - 0.25 * txm);
   r.ds[1] = 0.5 * (r.ds[1] + 0.25 * tym);
   return r;
+}
+
+/// Rate of deformation at height z = zeta t/2 (tensor components xx yy xy yz zx):
+/// d = d_m + z kappa in the plane, the transverse shear constant through the thickness.
+inline void point_strain_rate(const Rates& r, double z, double d[5]) {
+  d[0] = r.dm[0] + z * r.kappa[0], d[1] = r.dm[1] + z * r.kappa[1], d[2] = r.dm[2] + z * r.kappa[2];
+  d[3] = r.ds[0], d[4] = r.ds[1];
 }
 
 /// Stress resultants per unit length: N = int sigma dz, M = int z sigma dz
@@ -329,9 +336,8 @@ StepResult bt_step(const ShellNodes& n, const ShellParams& p, const Law& law, do
   double work = 0.0;
   for (int k = 0; k < rule.n; ++k) {
     double* s = sigma + kStressComponents * k;
-    const double z = 0.5 * t * rule.zeta[k];
-    const double d[5] = {r.dm[0] + z * r.kappa[0], r.dm[1] + z * r.kappa[1], r.dm[2] + z * r.kappa[2], r.ds[0],
-                         r.ds[1]};
+    double d[5];
+    point_strain_rate(r, 0.5 * t * rule.zeta[k], d);
     const double deps[5] = {dt * d[0], dt * d[1], dt * d[2], p.shear_factor * dt * d[3], p.shear_factor * dt * d[4]};
     double old[5];
     std::copy(s, s + 5, old);
