@@ -137,6 +137,16 @@ double Card::real(std::size_t i, double def) const {
   return v;
 }
 
+int Card::whole(std::size_t i, int def) const {
+  if (i >= layout_.size() || text_[i].empty()) return def;
+  const double v = real(i, static_cast<double>(def));
+  if (v != std::floor(v) || std::fabs(v) > 2.0e9) {
+    error(i, "'" + std::string(text_[i]) + "' is not a whole number");
+    return def;
+  }
+  return static_cast<int>(v);
+}
+
 int Card::id(std::size_t i, IdKind kind) const {
   const int v = integer(i, 0);
   if (v <= 0) return v;

@@ -44,6 +44,9 @@ class Card {
   int integer(std::size_t i, int def = 0) const;
   /// Real field; `def` when blank.
   double real(std::size_t i, double def = 0.0) const;
+  /// Whole number in a field LS-DYNA reads as real (e.g. *SECTION_SHELL NIP, *MAT_FABRIC FORM):
+  /// "2" and "2." are 2, a fraction is an error; `def` when blank.
+  int whole(std::size_t i, int def = 0) const;
   /// Id field: integer plus the include offset of `kind` when positive (0 when blank).
   int id(std::size_t i, IdKind kind) const;
   /// Error naming field i of this card (only the first error per field is kept).

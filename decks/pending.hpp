@@ -27,8 +27,19 @@ struct PartRaw {
 /// Curve references of a material, parallel to Model::materials.
 struct MaterialRaw {
   int lcss = 0, lcsr = 0, lcid = 0;
+  int lcd = 0, lcr = 0, lcdl = 0, lcdu = 0;  ///< *MAT_SPRING_NONLINEAR_ELASTIC / _GENERAL_NONLINEAR
   Ref ref;
 };
+
+/// *ELEMENT_MASS(_NODE_SET) before resolution (node or node set id).
+struct NodalMassRaw {
+  int id = 0;
+  bool set = false;
+  int target = 0;
+  double mass = 0.0;
+  Ref ref;
+};
+
 
 /// A node or part set before expansion: explicit members are in the Model
 /// set (as ids, with their lines here); _GENERATE ranges are kept apart.
@@ -144,6 +155,7 @@ struct TransformJob {
 struct Pending {
   std::vector<PartRaw> parts;
   std::vector<MaterialRaw> materials;
+  std::vector<NodalMassRaw> nodal_masses;
   std::vector<SetRaw> node_sets, part_sets;
   std::vector<SegmentSetRaw> segment_sets;
   std::vector<SpcRaw> spcs;

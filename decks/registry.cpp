@@ -22,6 +22,7 @@ const Registry& Registry::instance() {
     register_parameter_cards(reg);
     register_mesh_cards(reg);
     register_part_cards(reg);
+    register_structural_cards(reg);
     register_material_cards(reg);
     register_set_cards(reg);
     register_curve_cards(reg);

@@ -52,6 +52,7 @@ void register_include_cards(Registry& r);
 void register_parameter_cards(Registry& r);
 void register_mesh_cards(Registry& r);
 void register_part_cards(Registry& r);
+void register_structural_cards(Registry& r);
 void register_material_cards(Registry& r);
 void register_set_cards(Registry& r);
 void register_curve_cards(Registry& r);

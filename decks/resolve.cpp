@@ -58,12 +58,19 @@ const std::vector<int>* Resolver::part_set(int id, const Ref& ref, std::string_v
 std::vector<int> Resolver::nodes_of_parts(const std::vector<int>& part_indices) const {
   std::vector<char> in_part(m.parts.size(), 0), used(m.num_nodes(), 0);
   for (int p : part_indices) in_part[static_cast<std::size_t>(p)] = 1;
-  for (std::size_t e = 0; e < m.solids.size(); ++e) {
-    const int p = m.solids.part_index[e];
-    if (p < 0 || !in_part[static_cast<std::size_t>(p)]) continue;
-    for (int n : m.solids.nodes[e])
-      if (n >= 0) used[static_cast<std::size_t>(n)] = 1;
-  }
+  // `count` nodes of each element (a beam's third node only orients it).
+  auto mark = [&](const std::vector<int>& part_index, const auto& nodes, std::size_t count) {
+    for (std::size_t e = 0; e < part_index.size(); ++e) {
+      const int p = part_index[e];
+      if (p < 0 || !in_part[static_cast<std::size_t>(p)]) continue;
+      for (std::size_t k = 0; k < count; ++k)
+        if (const int n = nodes[e][k]; n >= 0) used[static_cast<std::size_t>(n)] = 1;
+    }
+  };
+  mark(m.solids.part_index, m.solids.nodes, 8);
+  mark(m.shells.part_index, m.shells.nodes, 4);
+  mark(m.beams.part_index, m.beams.nodes, 2);
+  mark(m.discretes.part_index, m.discretes.nodes, 2);
   std::vector<int> out;
   for (std::size_t n = 0; n < used.size(); ++n)
     if (used[n]) out.push_back(static_cast<int>(n));
@@ -75,7 +82,9 @@ void resolve(Context& ctx) {
   apply_include_transforms(r);
   build_id_maps(r);
   resolve_mesh_and_parts(r);
+  resolve_structural_elements(r);
   resolve_sets(r);
+  resolve_nodal_masses(r);
   resolve_boundary_conditions(r);
   resolve_loads_and_initial(r);
   resolve_output(r);

@@ -20,6 +20,7 @@ struct Resolver {
   Context& ctx;
   Model& m;
   IdMap nodes, elements, parts, sections, materials, hourglasses, curves_tables, node_sets, part_sets, segment_sets;
+  IdMap shell_elements, beam_elements, discrete_elements;  ///< one id space per element kind, as in LS-DYNA
 
   /// Error at an entity location with an explicit keyword name.
   void error(SourceLoc loc, std::string_view keyword, std::string_view field, std::string message);
@@ -37,11 +38,23 @@ struct Resolver {
   std::vector<int> nodes_of_parts(const std::vector<int>& part_indices) const;
 };
 
+/// A section of any kind by its position in the shared section id map
+/// (solid, then shell, beam and discrete sections).
+struct SectionRef {
+  SectionKind kind = SectionKind::solid;
+  int index = -1;  ///< into the vector of that kind
+  SourceLoc loc;
+  const char* keyword = "";
+};
+SectionRef section_ref(const Model& m, int k);
+
 // Steps, in the order resolve() runs them.
 void apply_include_transforms(Resolver& r);
 void build_id_maps(Resolver& r);
 void resolve_mesh_and_parts(Resolver& r);
+void resolve_structural_elements(Resolver& r);  ///< shells, beams, discretes; element/section kind checks
 void resolve_sets(Resolver& r);
+void resolve_nodal_masses(Resolver& r);         ///< *ELEMENT_MASS(_NODE_SET), *ELEMENT_INERTIA (after sets)
 void resolve_boundary_conditions(Resolver& r);
 void resolve_loads_and_initial(Resolver& r);
 void resolve_output(Resolver& r);

@@ -46,6 +46,19 @@ int reference(Resolver& r, int id, const IdMap& map, const std::unordered_map<in
 
 }  // namespace
 
+SectionRef section_ref(const Model& m, int k) {
+  auto i = static_cast<std::size_t>(k);
+  if (i < m.solid_sections.size()) return {SectionKind::solid, k, m.solid_sections[i].loc, "*SECTION_SOLID"};
+  i -= m.solid_sections.size();
+  if (i < m.shell_sections.size())
+    return {SectionKind::shell, static_cast<int>(i), m.shell_sections[i].loc, "*SECTION_SHELL"};
+  i -= m.shell_sections.size();
+  if (i < m.beam_sections.size())
+    return {SectionKind::beam, static_cast<int>(i), m.beam_sections[i].loc, "*SECTION_BEAM"};
+  i -= m.beam_sections.size();
+  return {SectionKind::discrete, static_cast<int>(i), m.discrete_sections[i].loc, "*SECTION_DISCRETE"};
+}
+
 void build_id_maps(Resolver& r) {
   Model& m = r.m;
   build(r, r.nodes, m.node_ids, [&](int i) { return m.node_loc[static_cast<std::size_t>(i)]; }, "*NODE", "nid", "node");
@@ -53,8 +66,19 @@ void build_id_maps(Resolver& r) {
         "eid", "element");
   build(r, r.parts, ids_of(m.parts), [&](int i) { return m.parts[static_cast<std::size_t>(i)].loc; }, "*PART", "pid",
         "part");
-  build(r, r.sections, ids_of(m.solid_sections), [&](int i) { return m.solid_sections[static_cast<std::size_t>(i)].loc; },
-        "*SECTION_SOLID", "secid", "section");
+  // Sections of every kind share one id space: solid, shell, beam, discrete in that order.
+  std::vector<int> sec = ids_of(m.solid_sections);
+  for (const auto& x : m.shell_sections) sec.push_back(x.id);
+  for (const auto& x : m.beam_sections) sec.push_back(x.id);
+  for (const auto& x : m.discrete_sections) sec.push_back(x.id);
+  for (const auto& [first, dup] : r.sections.build(sec)) {
+    if (sec[static_cast<std::size_t>(dup)] <= 0) continue;
+    const SectionRef d = section_ref(m, dup), f = section_ref(m, first);
+    r.error(d.loc, d.keyword, "secid",
+            "duplicate section id " + std::to_string(sec[static_cast<std::size_t>(dup)]) +
+                (d.kind == f.kind ? " (first defined at " + m.where(f.loc) + ")"
+                                  : " (also defined at " + m.where(f.loc) + " by " + f.keyword + ")"));
+  }
   build(r, r.hourglasses, ids_of(m.hourglasses), [&](int i) { return m.hourglasses[static_cast<std::size_t>(i)].loc; },
         "*HOURGLASS", "hgid", "hourglass");
   for (const auto& [first, dup] : r.materials.build(ids_of(m.materials))) {
@@ -120,7 +144,14 @@ void resolve_mesh_and_parts(Resolver& r) {
   for (std::size_t i = 0; i < m.parts.size(); ++i) {
     Part& part = m.parts[i];
     const PartRaw& raw = p.parts[i];
-    part.section_index = reference(r, raw.secid, r.sections, p.unsupported_sections, raw.ref, "secid", "section");
+    const int sk = reference(r, raw.secid, r.sections, p.unsupported_sections, raw.ref, "secid", "section");
+    if (sk >= 0) {
+      const SectionRef sr = section_ref(m, sk);
+      part.section_kind = sr.kind;
+      part.section_index = sr.index;
+    } else {
+      part.section_index = -1;
+    }
     part.material_index = reference(r, raw.mid, r.materials, p.unsupported_materials, raw.ref, "mid", "material");
     if (raw.hgid > 0) {
       part.hourglass_index = r.hourglasses.find(raw.hgid);
@@ -151,6 +182,14 @@ void resolve_mesh_and_parts(Resolver& r) {
       plp->lcsr_curve = r.curve(raw.lcsr, raw.ref, "lcsr", true);
     } else if (auto* mr = std::get_if<MatMooneyRivlinParams>(&m.materials[i].params)) {
       mr->lcid_curve = r.curve(raw.lcid, raw.ref, "lcid", true);
+    } else if (auto* s4 = std::get_if<MatSpringNonlinearElasticParams>(&m.materials[i].params)) {
+      s4->lcd_curve = r.curve(raw.lcd, raw.ref, "lcd");
+      s4->lcr_curve = r.curve(raw.lcr, raw.ref, "lcr", true);
+    } else if (auto* s6 = std::get_if<MatSpringGeneralNonlinearParams>(&m.materials[i].params)) {
+      s6->lcdl_curve = r.curve(raw.lcdl, raw.ref, "lcdl");
+      s6->lcdu_curve = r.curve(raw.lcdu, raw.ref, "lcdu");
+    } else if (auto* cb = std::get_if<MatCableDiscreteBeamParams>(&m.materials[i].params)) {
+      cb->lcid_curve = r.curve(raw.lcid, raw.ref, "lcid", true);
     }
   }
 }
