@@ -67,60 +67,96 @@ constexpr LawField kMooneyRivlinFields[] = {
 constexpr LawField kNullFields[] = {
     {1, "MID", "-", "material id"},
     {1, "RO", kDens, "density, > 0 (the part's mass)"},
-    {1, "PC", "stress", "pressure cut-off (read; no equation of state, so no pressure)"},
-    {1, "MU", "stress*time", "viscosity coefficient (read; unused)"},
-    {1, "TEROD", "-", "relative volume for erosion in tension (read; unused)"},
-    {1, "CEROD", "-", "relative volume for erosion in compression (read; unused)"},
-    {1, "YM", "stress", "Young's modulus for the null shell's contact stiffness"},
-    {1, "PR", "-", "Poisson's ratio for the null shell's contact stiffness"},
+    {1, "PC", "stress", "pressure cut-off, read (acts only with an equation of state, which is not read)"},
+    {1, "MU", "stress*time", "dynamic viscosity coefficient, >= 0 (read)"},
+    {1, "TEROD", "-", "relative volume V/V0 for erosion in tension, >= 0; 0: none (read)"},
+    {1, "CEROD", "-", "relative volume V/V0 for erosion in compression, >= 0; 0: none (read)"},
+    {1, "YM", "stress", "Young's modulus, >= 0: only for the contact stiffness of null shells"},
+    {1, "PR", "-", "Poisson's ratio, -1 < PR < 0.5: only for the contact stiffness of null shells"},
 };
 
 constexpr LawField kFabricFields[] = {
     {1, "MID", "-", "material id"},
     {1, "RO", kDens, "density, > 0"},
-    {1, "EA", "stress", "Young's modulus in the a direction, > 0"},
-    {1, "EB", "stress", "Young's modulus in the b direction, > 0"},
-    {1, "PRBA", "-", "Poisson's ratio ba"},
-    {2, "GAB", "stress", "shear modulus ab, > 0"},
-    {2, "CSE", "-", "compressive stress elimination: 0 off, 1 on"},
-    {3, "AOPT", "-", "material axes option"},
-    {3, "FORM", "-", "formulation (0, 1, 12, 14 read; linear orthotropic kernel)"},
+    {1, "EA", "stress", "Young's modulus in the a (warp) direction, > 0"},
+    {1, "EB", "stress", "Young's modulus in the b (fill) direction, > 0"},
+    {1, "EC", "stress", "Young's modulus in the c direction (unused field in newer manuals; read, not used)"},
+    {1, "PRBA", "-", "Poisson's ratio ba, -1 < PRBA < 1"},
+    {1, "PRCA", "-", "Poisson's ratio ca (PRAB in newer manuals), -1 < PRCA < 1 (read)"},
+    {1, "PRCB", "-", "Poisson's ratio cb (unused field in newer manuals; read, not used)"},
+    {2, "GAB", "stress", "in-plane shear modulus ab, > 0"},
+    {2, "GBC", "stress", "shear modulus bc (unused field in newer manuals; read, not used)"},
+    {2, "GCA", "stress", "shear modulus ca (unused field in newer manuals; read, not used)"},
+    {2, "CSE", "-", "compressive stress elimination: 0 off, 1 on (no compressive stress); other values rejected"},
+    {2, "EL", "stress", "Young's modulus of the elastic liner, >= 0 (0: no liner)"},
+    {2, "PRL", "-", "Poisson's ratio of the liner, -1 < PRL < 0.5 when EL > 0"},
+    {2, "LRATIO", "-", "liner thickness over total fabric thickness, >= 0"},
+    {2, "DAMP", "-", "Rayleigh damping coefficient, >= 0"},
+    {3, "AOPT", "-",
+     "material axes: 0 a along n1-n2 of the element, 2 global vectors A and D, 3 vector V projected on the shell "
+     "and rotated by BETA; 1, 4 and < 0 (coordinate system) rejected"},
+    {3, "FLC", "-", "fabric leakage coefficient (airbag porosity; read); < 0 (curve) rejected"},
+    {3, "FAC", "-", "fabric area coefficient (airbag porosity; read); < 0 (curve) rejected"},
+    {3, "ELA", "length^2", "effective leakage area of blocked fabric, >= 0 (airbag porosity; read)"},
+    {3, "LNRC", "-", "0 or 1: liner compression off until the reference geometry is reached (read)"},
+    {3, "FORM", "-",
+     "formulation: 0, 1, 12 and 14 (14 without its stress-strain curves) read, all with the linear orthotropic "
+     "kernel; 2, 3, 4, 13, -14, 24 and others rejected"},
+    {3, "FVOPT", "-", "fabric venting option 0-7 (airbag porosity; read); < 0 (Anagonye-Wang, card 4) rejected"},
+    {3, "TSRFAC", "-", "transverse shear stress reduction factor, 0 <= TSRFAC < 1 (read); < 0 (curve) rejected"},
+    {5, "RGBRTH", "time", "birth time of the airbag reference geometry: 0 only (nonzero rejected)"},
+    {5, "A0REF", "-", "0 or 1: initial area from the reference (0) or the initial (1) geometry (read)"},
+    {5, "A1..A3", "-", "vector A for AOPT = 2 (nonzero with AOPT = 2)"},
+    {5, "X0, X1", "-", "*MAT_FABRIC_MAP coefficients: 0 only (nonzero rejected)"},
+    {6, "V1..V3", "-", "vector V for AOPT = 3 (nonzero with AOPT = 3)"},
+    {6, "D1..D3", "-", "vector D for AOPT = 2 (nonzero with AOPT = 2)"},
+    {6, "BETA", "degrees", "material angle about the shell normal for AOPT = 3"},
+    {6, "ISREFG", "-", "initial stress from the reference geometry: 0 only (nonzero rejected)"},
+    {7, "LCA, LCB, LCAB, LCUA, LCUB, LCUAB", "curve id",
+     "card 7 (FORM 4, 14, -14 only): stress-strain curves, 0 only (nonzero rejected)"},
+    {7, "RL", "-", "read with card 7 (only meaningful with its curves; unused)"},
 };
 
 constexpr LawField kSpringElasticFields[] = {
     {1, "MID", "-", "material id"},
-    {1, "K", "force/length", "stiffness (moment/rad for torsional springs), > 0"},
+    {1, "K", "force/length", "elastic stiffness (moment/radian for torsional springs, DRO = 1), > 0"},
 };
 
 constexpr LawField kDamperViscousFields[] = {
     {1, "MID", "-", "material id"},
-    {1, "DC", "force*time/length", "damping constant, > 0"},
+    {1, "DC", "force*time/length", "damping constant (moment*time/radian for torsional dampers), > 0"},
 };
 
 constexpr LawField kSpringNonlinearElasticFields[] = {
     {1, "MID", "-", "material id"},
-    {1, "LCD", "curve id", "force vs deflection (moment vs rotation)"},
-    {1, "LCR", "curve id", "optional scale factor vs deflection rate"},
+    {1, "LCD", "curve id", "force vs deflection (moment vs rotation), required"},
+    {1, "LCR", "curve id", "optional scale factor on the force vs deflection rate (0: none)"},
 };
 
 constexpr LawField kSpringGeneralNonlinearFields[] = {
     {1, "MID", "-", "material id"},
-    {1, "LCDL", "curve id", "loading force vs deflection"},
-    {1, "LCDU", "curve id", "unloading force vs deflection"},
-    {1, "BETA", "-", "hardening: 0 kinematic, 1 isotropic, between: mixed"},
-    {1, "TYI", "length", "initial yield deflection in tension"},
-    {1, "CYI", "length", "initial yield deflection in compression (<= 0)"},
+    {1, "LCDL", "curve id", "loading force vs deflection (moment vs rotation), required"},
+    {1, "LCDU", "curve id", "unloading force vs deflection (moment vs rotation), required"},
+    {1, "BETA", "-", "hardening parameter, 0 <= BETA <= 1"},
+    {1, "TYI", "force", "initial yield force (moment) in tension, >= 0"},
+    {1, "CYI", "force", "initial yield force (moment) in compression, <= 0"},
 };
 
 constexpr LawField kCableFields[] = {
     {1, "MID", "-", "material id"},
-    {1, "RO", kDens, "density (mass = RO * VOL of *SECTION_BEAM ELFORM 6)"},
-    {1, "E", "stress", "> 0: modulus, K = E A / L0; <= 0: LCID gives force vs engineering strain"},
-    {1, "LCID", "curve id", "force vs engineering strain (when E <= 0)"},
-    {1, "F0", "force", "initial tensile force"},
-    {1, "TMAXF0", "time", "time for which F0 is held"},
-    {1, "TRAMP", "time", "ramp time of F0"},
-    {1, "IREAD", "-", "1: optional card 2 follows"},
+    {1, "RO", kDens, "density, > 0 (mass = RO * VOL of *SECTION_BEAM ELFORM 6)"},
+    {1, "E", "stress",
+     "> 0: Young's modulus, K = E CA / (L0 - OFFSET); < 0: stiffness K = |E| (force/length); 0 only with LCID"},
+    {1, "LCID", "curve id", "stress vs engineering strain (optional; overrides E)"},
+    {1, "F0", "force", "initial tensile force (pre-tension)"},
+    {1, "TMAXF0", "time", "time for which F0 is held, >= 0"},
+    {1, "TRAMP", "time", "ramp time of F0, >= 0"},
+    {1, "IREAD", "-", "0 or 1: card 2 follows"},
+    {2, "OUTPUT", "-", "0 or 1: output flag (read)"},
+    {2, "TSTART", "time", "cable birth time: 0 only (nonzero rejected)"},
+    {2, "FRACL0", "-", "fraction of the initial length reached by TSTART: 0 only (nonzero rejected)"},
+    {2, "MXEPS", "-", "strain at failure: 0 or 1e20 (no failure) only"},
+    {2, "MXFRC", "force", "force at failure: 0 or 1e20 (no failure) only"},
 };
 
 constexpr std::array<LawInfo, 11> kLaws = {{
