@@ -28,6 +28,8 @@ struct ResultMesh {
     std::vector<int> part_ids;
     std::vector<int> connectivity;  ///< E * nodes_per_element, 0-based node indices
     std::vector<std::string> history_names;  ///< one per history column
+    bool has_stress = true;                  ///< continuum blocks: stress, plastic_strain (and history)
+    std::vector<std::string> cell_scalars;   ///< extra per-element scalars (e.g. "axial_force" of trusses, springs)
   };
   std::vector<Block> blocks;
 };
@@ -43,6 +45,7 @@ struct StateView {
     const double* plastic_strain = nullptr;  ///< E
     const double* history = nullptr;         ///< E*H (H = history_names.size()); may be null when H = 0
     const std::uint8_t* deleted = nullptr;   ///< E, 1 = eroded
+    std::vector<const double*> scalars;      ///< E each, one per ResultMesh::Block::cell_scalars entry
   };
   std::vector<Block> blocks;
 };

@@ -51,6 +51,10 @@ void validate(const ResultMesh& m) {
       throw std::invalid_argument(fmt::format("ResultMesh: invalid block name '{}'", b.name));
     if (!names.insert(b.name).second)
       throw std::invalid_argument(fmt::format("ResultMesh: duplicate block name '{}'", b.name));
+    for (const std::string& s : b.cell_scalars)
+      if (s.empty() || s.find('/') != std::string::npos || s == "stress" || s == "plastic_strain" || s == "history" ||
+          s == "deleted")
+        throw std::invalid_argument(fmt::format("ResultMesh: block '{}' has an invalid scalar name '{}'", b.name, s));
     const int npe = post::nodes_per_element(b.element_type);
     if (b.nodes_per_element != npe)
       throw std::invalid_argument(fmt::format("ResultMesh: block '{}' ({}) has nodes_per_element {} (want {})",
@@ -76,6 +80,8 @@ struct StatesWriter::Impl {
     std::string name;
     hsize_t elements = 0;
     hsize_t history = 0;
+    bool has_stress = true;
+    std::vector<std::string> scalars;
   };
   std::vector<BlockInfo> blocks;
   h5::Hid file;  // open between states only while writing
@@ -126,8 +132,12 @@ void StatesWriter::Impl::write_state(const StateView& s, const std::string& name
     const auto& v = s.blocks[i];
     h5::Hid bg = h5::create_group(g.get(), b.name, p, GroupStyle::compact);
     const hsize_t e1[] = {b.elements}, e6[] = {b.elements, 6}, eh[] = {b.elements, b.history};
-    h5::write_dataset(bg.get(), "stress", h5::f64(), e6, v.stress, p);
-    h5::write_dataset(bg.get(), "plastic_strain", h5::f64(), e1, v.plastic_strain, p);
+    if (b.has_stress) {
+      h5::write_dataset(bg.get(), "stress", h5::f64(), e6, v.stress, p);
+      h5::write_dataset(bg.get(), "plastic_strain", h5::f64(), e1, v.plastic_strain, p);
+    }
+    for (std::size_t k = 0; k < b.scalars.size(); ++k)
+      h5::write_dataset(bg.get(), b.scalars[k], h5::f64(), e1, v.scalars[k], p);
     if (b.history > 0) h5::write_dataset(bg.get(), "history", h5::f64(), eh, v.history, p);
     h5::write_dataset(bg.get(), "deleted", h5::u8(), e1, v.deleted, p);
   }
@@ -159,9 +169,9 @@ StatesWriter::StatesWriter(const std::filesystem::path& dir, const ResultMesh& m
   m.nodes = mesh.node_ids.size();
   std::vector<post::XdmfBlock> xblocks;
   for (const auto& b : mesh.blocks) {
-    m.blocks.push_back({b.name, b.element_ids.size(), b.history_names.size()});
+    m.blocks.push_back({b.name, b.element_ids.size(), b.history_names.size(), b.has_stress, b.cell_scalars});
     xblocks.push_back({b.name, b.element_type, b.nodes_per_element, static_cast<long>(b.element_ids.size()),
-                       b.history_names});
+                       b.history_names, b.has_stress, b.cell_scalars});
   }
   m.xdmf = std::make_unique<post::XdmfWriter>(dir / kXdmfName, kH5Name, static_cast<long>(m.nodes),
                                               std::move(xblocks));
@@ -192,8 +202,14 @@ void StatesWriter::write(const StateView& state) {
   for (std::size_t i = 0; i < m.blocks.size(); ++i) {
     const auto& b = m.blocks[i];
     const auto& v = state.blocks[i];
-    require(v.stress, b.elements, b.name + " stress");
-    require(v.plastic_strain, b.elements, b.name + " plastic_strain");
+    if (b.has_stress) {
+      require(v.stress, b.elements, b.name + " stress");
+      require(v.plastic_strain, b.elements, b.name + " plastic_strain");
+    }
+    if (v.scalars.size() != b.scalars.size())
+      throw std::invalid_argument(fmt::format("StateView: block {} has {} scalars, mesh has {}", b.name,
+                                              v.scalars.size(), b.scalars.size()));
+    for (std::size_t k = 0; k < b.scalars.size(); ++k) require(v.scalars[k], b.elements, b.name + " " + b.scalars[k]);
     require(v.history, b.elements * b.history, b.name + " history");
     require(v.deleted, b.elements, b.name + " deleted");
   }

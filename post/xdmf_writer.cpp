@@ -17,7 +17,7 @@ struct ElementType {
 };
 
 // Node orders of hex8 and tet4 (LS-DYNA) agree with XDMF/VTK.
-constexpr ElementType kElementTypes[] = {{"hex8", "Hexahedron", 8}, {"tet4", "Tetrahedron", 4}};
+constexpr ElementType kElementTypes[] = {{"hex8", "Hexahedron", 8}, {"tet4", "Tetrahedron", 4}, {"line2", "Polyline", 2}, {"quad4", "Quadrilateral", 4}};
 
 const ElementType& find_type(const std::string& element_type) {
   for (const auto& t : kElementTypes)
@@ -79,9 +79,10 @@ void XdmfWriter::add_state(const std::string& state_name, double time) {
     };
     x += fmt::format("        <Grid Name=\"{}\" GridType=\"Uniform\">\n", xml_escape(b.name));
     x += fmt::format("          <Time Value=\"{}\"/>\n", time);
-    x += fmt::format("          <Topology TopologyType=\"{}\" NumberOfElements=\"{}\">\n            {}\n"
+    x += fmt::format("          <Topology TopologyType=\"{}\" NumberOfElements=\"{}\"{}>\n            {}\n"
                      "          </Topology>\n",
                      xdmf_topology(b.element_type), e,
+                     b.element_type == "line2" ? " NodesPerElement=\"2\"" : "",
                      data_item(fmt::format("{} {}", e, b.nodes_per_element), "Int", 4, mesh + "/connectivity"));
     x += fmt::format("          <Geometry GeometryType=\"XYZ\">\n            {}\n          </Geometry>\n",
                      data_item(n3, "Float", 8, state + "/coordinates"));
@@ -92,8 +93,12 @@ void XdmfWriter::add_state(const std::string& state_name, double time) {
     // xx xy xz yy yz zz, Xdmf3ReaderS keeps the 6 values; a 6-column Matrix reaches
     // both as the same 6-component array, which ParaView reads as XX YY ZZ XY YZ XZ,
     // our order (docs/hdf5-schema.md).
-    attribute("stress", "Matrix", "Cell", data_item(e + " 6", "Float", 8, cell + "/stress"));
-    attribute("plastic_strain", "Scalar", "Cell", data_item(e, "Float", 8, cell + "/plastic_strain"));
+    if (b.has_stress) {
+      attribute("stress", "Matrix", "Cell", data_item(e + " 6", "Float", 8, cell + "/stress"));
+      attribute("plastic_strain", "Scalar", "Cell", data_item(e, "Float", 8, cell + "/plastic_strain"));
+    }
+    for (const std::string& name : b.cell_scalars)
+      attribute(name.c_str(), "Scalar", "Cell", data_item(e, "Float", 8, cell + "/" + name));
     attribute("deleted", "Scalar", "Cell", data_item(e, "UChar", 1, cell + "/deleted"));
     attribute("element_id", "Scalar", "Cell", data_item(e, "Int", 4, mesh + "/element_ids"));
     attribute("part_id", "Scalar", "Cell", data_item(e, "Int", 4, mesh + "/part_ids"));

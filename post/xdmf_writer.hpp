@@ -16,6 +16,8 @@ struct XdmfBlock {
   int nodes_per_element = 0;
   long elements = 0;
   std::vector<std::string> history_names;
+  bool has_stress = true;
+  std::vector<std::string> cell_scalars;
 };
 
 /// XDMF topology name of an element type ("Hexahedron", "Tetrahedron"); throws if unsupported.

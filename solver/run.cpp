@@ -37,13 +37,30 @@ ResultMesh make_result_mesh(const Simulation& sim) {
     rb.history_names = b->history_names();
     mesh.blocks.push_back(std::move(rb));
   }
+  for (const auto& b : sim.structural_blocks()) {
+    ResultMesh::Block rb;
+    const Part& part = m.parts[b->part_index];
+    const bool discrete = b->kind == StructuralKind::discrete, shell = b->kind == StructuralKind::shell;
+    rb.element_type = shell ? "quad4" : "line2";
+    rb.name = fmt::format("part{}_{}", part.id, discrete ? "discrete" : shell ? "shell" : "truss");
+    rb.nodes_per_element = shell ? 4 : 2;
+    for (int e : b->element_index) {
+      rb.element_ids.push_back(discrete ? m.discretes.id[e] : shell ? m.shells.id[e] : m.beams.id[e]);
+      rb.part_ids.push_back(part.id);
+    }
+    rb.connectivity.assign(b->conn.begin(), b->conn.end());
+    rb.has_stress = false;
+    rb.cell_scalars = {b->output_name()};
+    mesh.blocks.push_back(std::move(rb));
+  }
   return mesh;
 }
 
 /// Gathers everything an output step needs from the simulation.
 class Snapshot {
  public:
-  explicit Snapshot(const Simulation& sim) : sim_(sim), blocks_(sim.blocks().size()) {}
+  explicit Snapshot(const Simulation& sim)
+      : sim_(sim), blocks_(sim.blocks().size()), structural_(sim.structural_blocks().size()) {}
 
   StateView state() {
     sim_.integer_time_kinematics(v_, a_);
@@ -60,7 +77,12 @@ class Snapshot {
       auto& buf = blocks_[b];
       sim_.blocks()[b]->output(buf.stress, buf.plastic, buf.history);
       s.blocks.push_back({buf.stress.data(), buf.plastic.data(), buf.history.empty() ? nullptr : buf.history.data(),
-                          sim_.blocks()[b]->deleted.data()});
+                          sim_.blocks()[b]->deleted.data(), {}});
+    }
+    for (std::size_t b = 0; b < structural_.size(); ++b) {
+      const auto& blk = *sim_.structural_blocks()[b];
+      blk.output(structural_[b]);
+      s.blocks.push_back({nullptr, nullptr, nullptr, blk.deleted.data(), {structural_[b].data()}});
     }
     return s;
   }
@@ -89,6 +111,7 @@ class Snapshot {
   };
   const Simulation& sim_;
   std::vector<BlockBuffers> blocks_;
+  std::vector<std::vector<double>> structural_;  ///< the one output scalar per structural block
   std::vector<double> v_, a_, u_, nx_, nu_, nv_, na_;
 };
 

@@ -19,6 +19,21 @@ constexpr std::size_t kNodeBlock = 1024;  // nodes per deterministic reduction s
 // barriers would cost more than they save; results do not depend on it.
 constexpr long kParallelElements = 2048;
 constexpr std::size_t kParallelNodes = 4 * kNodeBlock;
+
+/// Keyword, deck id and card of block-local element e of a structural block.
+struct ElementRef {
+  const char* keyword;
+  int id;
+  SourceLoc loc;
+};
+ElementRef element_ref(const Model& m, const StructuralBlock& b, int e) {
+  const int i = b.element_index[e];
+  switch (b.kind) {
+    case StructuralKind::discrete: return {"*ELEMENT_DISCRETE", m.discretes.id[i], m.discretes.loc[i]};
+    case StructuralKind::shell: return {"*ELEMENT_SHELL", m.shells.id[i], m.shells.loc[i]};
+    default: return {"*ELEMENT_BEAM", m.beams.id[i], m.beams.loc[i]};
+  }
+}
 }
 
 Simulation::Simulation(const Model& model) : model_(model) {
@@ -102,6 +117,10 @@ void Simulation::build_blocks() {
     w_.assign(3 * num_nodes(), 0.0);
     mom_.assign(3 * num_nodes(), 0.0);
     inertia_.assign(num_nodes(), 0.0);
+    std::map<int, std::uint8_t> held;
+    for (const Spc& sp : model_.spcs)
+      if (sp.dofs & (kDofRx | kDofRy | kDofRz)) held[sp.node] |= sp.dofs & (kDofRx | kDofRy | kDofRz);
+    rot_spc_.assign(held.begin(), held.end());
   }
 }
 
@@ -117,13 +136,10 @@ void Simulation::structural_steps() {
       for (int a = 0; a < b->npe; ++a)
         if (!(mass_[b->conn[e * b->npe + a]] > 0.0) && fixed[b->conn[e * b->npe + a]] != (kDofX | kDofY | kDofZ)) {
           const int node = b->conn[e * b->npe + a];
-          const bool discrete = b->kind == StructuralKind::discrete;
-          const int ei = b->element_index[e];
+          const ElementRef r = element_ref(model_, *b, e);
           throw SetupError(fmt::format(
               "{}: {} {} (part {}): node {} has no mass (give it mass with *ELEMENT_MASS or attach it to elements)",
-              model_.where(discrete ? model_.discretes.loc[ei] : model_.beams.loc[ei]),
-              discrete ? "*ELEMENT_DISCRETE" : "*ELEMENT_BEAM", discrete ? model_.discretes.id[ei] : model_.beams.id[ei],
-              model_.parts[b->part_index].id, model_.node_ids[node]));
+              model_.where(r.loc), r.keyword, r.id, model_.parts[b->part_index].id, model_.node_ids[node]));
         }
     b->initial_steps(x0_.data(), mass_.data(), inertia_.empty() ? nullptr : inertia_.data(), structural_steps_[bi]);
   }
@@ -188,10 +204,10 @@ void Simulation::apply_initial_velocities() {
 void Simulation::report_inverted(const ElementBlock& eb, int local, bool at_start) const {
   const int e = eb.element_index[local];
   const auto* solid = dynamic_cast<const SolidBlock*>(&eb);
-  if (!solid) {  // a truss whose length vanished
-    const std::string msg = fmt::format("{}: *ELEMENT_BEAM {} (part {}) has zero length at t = {:.6g} (cycle {})",
-                                        model_.where(model_.beams.loc[e]), model_.beams.id[e],
-                                        model_.parts[eb.part_index].id, time_, cycle_);
+  if (!solid) {  // a truss whose length or a shell whose area vanished
+    const ElementRef r = element_ref(model_, static_cast<const StructuralBlock&>(eb), local);
+    const std::string msg = fmt::format("{}: {} {} (part {}) has degenerated (zero length or area) at t = {:.6g} (cycle {})",
+                                        model_.where(r.loc), r.keyword, r.id, model_.parts[eb.part_index].id, time_, cycle_);
     if (at_start) throw SetupError(msg);
     throw SolverError(msg);
   }
@@ -325,6 +341,9 @@ void Simulation::step() {
       if (!(I > 0.0)) continue;
       for (int k = 0; k < 3; ++k) w_[3 * i + k] += dtc * mom_[3 * i + k] / I;
     }
+  for (const auto& [node, bits] : rot_spc_)
+    for (int k = 0; k < 3; ++k)
+      if (bits & (kDofRx << k)) w_[3 * static_cast<std::size_t>(node) + k] = 0.0;
   energies_.external_work += std::accumulate(work_slot_.begin(), work_slot_.end(), 0.0);
   energies_.damping += std::accumulate(damp_slot_.begin(), damp_slot_.end(), 0.0);
   energies_.external_work +=
@@ -405,11 +424,9 @@ std::vector<ElementStep> Simulation::smallest_steps(std::size_t count) const {
   }
   for (std::size_t bi = 0; bi < structural_.size(); ++bi) {
     const auto& b = structural_[bi];
-    const bool discrete = b->kind == StructuralKind::discrete;
     for (int e = 0; e < b->size(); ++e) {
-      const int ei = b->element_index[e];
-      out.push_back({discrete ? model_.discretes.id[ei] : model_.beams.id[ei], model_.parts[b->part_index].id,
-                     structural_steps_[bi][e], discrete ? "*ELEMENT_DISCRETE" : "*ELEMENT_BEAM"});
+      const ElementRef r = element_ref(model_, *b, e);
+      out.push_back({r.id, model_.parts[b->part_index].id, structural_steps_[bi][e], r.keyword});
     }
   }
   std::sort(out.begin(), out.end(), [](const ElementStep& a, const ElementStep& b) { return a.dt < b.dt; });

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "elements/discrete.hpp"
+#include "elements/shell_block.hpp"
 #include "elements/truss.hpp"
 #include "solver/simulation.hpp"
 
@@ -86,14 +87,65 @@ std::unique_ptr<StructuralBlock> make_discrete(const Model& m, const Part& part,
       discrete_law(m, part));
 }
 
+std::unique_ptr<StructuralBlock> make_shell(const Model& m, const Part& part, const std::vector<int>& elems) {
+  const SectionShell& sec = m.shell_sections[part.section_index];
+  if (sec.elform != 2)
+    reject(m, sec.loc, fmt::format("*SECTION_SHELL {}: field ELFORM: ELFORM {} is read but not yet computed by the "
+                                   "solver (Belytschko-Tsay, ELFORM 2, is)",
+                                   sec.id, sec.elform));
+  const Material& mat = m.materials[part.material_index];
+  const auto* el = std::get_if<MatElasticParams>(&mat.params);
+  if (!el)
+    reject(m, mat.loc, fmt::format("{} on shell part {}: shells support *MAT_ELASTIC so far", material_name(mat), part.id));
+  shell::ShellParams p{};
+  p.nip = sec.nip > 0 ? sec.nip : 2;
+  p.lobatto = false;
+  if (sec.qr != 0 || !shell::valid_thickness_rule(p.nip, p.lobatto))
+    reject(m, sec.loc, fmt::format("*SECTION_SHELL {}: fields NIP/QR: only Gauss rules (QR 0) with 1-10 points are "
+                                   "supported",
+                                   sec.id));
+  p.shear_factor = sec.shrf > 0 ? sec.shrf : 1.0;
+  p.rho = el->rho;
+  p.ihq = m.control.ihq > 0 ? m.control.ihq : 1;
+  p.qm = m.control.qh;
+  if (part.hourglass_index >= 0) {
+    const Hourglass& h = m.hourglasses[part.hourglass_index];
+    if (h.ihq > 0) p.ihq = h.ihq;
+    p.qm = h.qm;
+  }
+  if (p.ihq > 5)
+    reject(m, part.loc, fmt::format("*PART {}: hourglass type IHQ {} is not implemented for shells (1-5 are)", part.id,
+                                    p.ihq));
+  std::vector<double> t;
+  for (int e : elems) {
+    const auto& te = m.shells.thickness[e];
+    const auto& tt = te[0] > 0 ? te : sec.t;
+    // Nodal thicknesses enter as their mean (no thickness variation over the element).
+    const bool tri = m.shells.nodes[e][3] == m.shells.nodes[e][2];
+    const double mean = tri ? (tt[0] + tt[1] + tt[2]) / 3.0 : 0.25 * (tt[0] + tt[1] + tt[2] + tt[3]);
+    if (!(mean > 0.0))
+      reject(m, m.shells.loc[e], fmt::format("*ELEMENT_SHELL {}: thickness must be > 0", m.shells.id[e]));
+    t.push_back(mean);
+  }
+  p.thickness = t.empty() ? 0.0 : t[0];
+  return std::make_unique<ShellBlock<shell::ShellElasticLaw>>(shell::ShellElasticLaw{el->E, el->nu}, p, std::move(t));
+}
+
 }  // namespace
 
 std::vector<std::unique_ptr<StructuralBlock>> build_structural_blocks(const Model& m, std::vector<std::string>& notes) {
   (void)notes;
   std::vector<std::unique_ptr<StructuralBlock>> blocks;
-  if (!m.shells.id.empty())
-    reject(m, m.shells.loc[0], fmt::format("*ELEMENT_SHELL {}: shell elements are read but not yet computed by the solver",
-                                           m.shells.id[0]));
+  std::map<int, std::vector<int>> shell_parts;
+  for (std::size_t e = 0; e < m.shells.size(); ++e) shell_parts[m.shells.part_index[e]].push_back(static_cast<int>(e));
+  for (const auto& [pi, elems] : shell_parts) {
+    auto b = make_shell(m, m.parts[pi], elems);
+    b->part_index = pi;
+    b->element_index = elems;
+    for (int e : elems)
+      for (int a = 0; a < 4; ++a) b->conn.push_back(m.shells.nodes[e][a]);
+    blocks.push_back(std::move(b));
+  }
   // Beams: trusses only for now; one block per part.
   std::map<int, std::vector<int>> beam_parts, discrete_parts;
   for (std::size_t e = 0; e < m.beams.size(); ++e) beam_parts[m.beams.part_index[e]].push_back(static_cast<int>(e));

@@ -20,7 +20,7 @@ using test::TempDir;
 
 const std::string kUnknownDeck = "*KEYWORD\n*NODE\n" + test::node_line(1, 0, 0, 0) +
                                  "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n$ data is skipped\n  garbage,\tnot, numbers\n"
-                                 "\n*ELEMENT_SHELL\n       1       1       1       1       1       1\n*NODE\n" +
+                                 "\n*ELEMENT_TSHELL\n       1       1       1       1       1       1\n*NODE\n" +
                                  test::node_line(2, 0, 0, 0) + "*CONTACT_AUTOMATIC_SINGLE_SURFACE\n*END\n";
 
 TEST(DeckUnknown, ListedWithLocationsAndSkipped) {
@@ -31,7 +31,7 @@ TEST(DeckUnknown, ListedWithLocationsAndSkipped) {
   ASSERT_EQ(m.unknown_keywords.size(), 4u);
   EXPECT_EQ(m.unknown_keywords[0].message, "*CONTACT_AUTOMATIC_SINGLE_SURFACE");
   EXPECT_EQ(m.where(m.unknown_keywords[0].loc), (d.path() / "main.k").string() + ":4");
-  EXPECT_EQ(m.unknown_keywords[1].message, "*ELEMENT_SHELL");
+  EXPECT_EQ(m.unknown_keywords[1].message, "*ELEMENT_TSHELL");
   EXPECT_EQ(m.unknown_keywords[1].loc.line, 8);
   EXPECT_EQ(m.unknown_keywords[2].loc.line, 12);
   EXPECT_EQ(m.unknown_keywords[3].message, "*MAT_RIGID");
@@ -45,7 +45,7 @@ TEST(DeckUnknown, StrictModeTurnsEveryOccurrenceIntoAnError) {
   const auto errors = errors_of(d, kUnknownDeck, strict);
   ASSERT_EQ(errors.size(), 3u) << test::dump(errors);
   EXPECT_TRUE(has_error(errors, 4, "*CONTACT_AUTOMATIC_SINGLE_SURFACE", "", "unknown keyword")) << test::dump(errors);
-  EXPECT_TRUE(has_error(errors, 8, "*ELEMENT_SHELL", "", "unknown keyword")) << test::dump(errors);
+  EXPECT_TRUE(has_error(errors, 8, "*ELEMENT_TSHELL", "", "unknown keyword")) << test::dump(errors);
   EXPECT_TRUE(has_error(errors, 12, "*CONTACT_AUTOMATIC_SINGLE_SURFACE", "", "unknown keyword")) << test::dump(errors);
   EXPECT_EQ(errors[0].file, (d.path() / "main.k").string());
 }
@@ -67,11 +67,11 @@ TEST(DeckUnknown, ExtraDataOnASingleCardKeywordIsAnError) {
 
 TEST(DeckScanner, ListsKeywordsIncludesAndUnknowns) {
   TempDir d;
-  d.write("inc/a.k", "*KEYWORD\n*SECTION_SHELL\n*NODE\n*END\n");
+  d.write("inc/a.k", "*KEYWORD\n*SECTION_TSHELL\n*NODE\n*END\n");
   const auto main = d.write("main.k", "*KEYWORD\n*INCLUDE_PATH\ninc\n*INCLUDE\na.k\n*INCLUDE\nmissing.k\n*NODE\n*END\n");
   const DeckScan s = scan_deck(main);
   ASSERT_EQ(s.files.size(), 2u);
-  EXPECT_EQ(s.unknown(), (std::vector<std::string>{"*SECTION_SHELL"}));
+  EXPECT_EQ(s.unknown(), (std::vector<std::string>{"*SECTION_TSHELL"}));
   ASSERT_EQ(s.errors.size(), 1u);
   EXPECT_EQ(s.errors[0].line, 7);
   EXPECT_NE(s.errors[0].message.find("missing.k"), std::string::npos);
@@ -87,7 +87,7 @@ TEST(DeckScanner, VivaPlusFilesLexWithoutCrashing) {
   EXPECT_GE(s.files.size(), 15u);
   EXPECT_GT(s.keywords.size(), 1000u);
   const auto unknown = s.unknown();
-  EXPECT_TRUE(std::find(unknown.begin(), unknown.end(), "*SECTION_SHELL_TITLE") != unknown.end());
+  EXPECT_TRUE(std::find(unknown.begin(), unknown.end(), "*MAT_RIGID_TITLE") != unknown.end());
   EXPECT_TRUE(std::find(unknown.begin(), unknown.end(), "*CONTACT_AUTOMATIC_SINGLE_SURFACE_ID") != unknown.end());
   EXPECT_TRUE(std::find(unknown.begin(), unknown.end(), "*PART") == unknown.end());
   // the node and element files are not part of the shared copy

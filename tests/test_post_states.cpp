@@ -299,7 +299,7 @@ TEST(PostStates, BadMeshAndStateAreRejected) {
   wrong.blocks[0].connectivity[3] = static_cast<int>(m.node_ids.size());
   EXPECT_THROW(StatesWriter(dir, wrong), std::invalid_argument);
   wrong = m;
-  wrong.blocks[1].element_type = "quad4";
+  wrong.blocks[1].element_type = "hex20";
   EXPECT_THROW(StatesWriter(dir, wrong), std::invalid_argument);
   wrong = m;
   wrong.blocks[1].name = m.blocks[0].name;

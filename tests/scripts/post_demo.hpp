@@ -41,8 +41,8 @@ inline ResultMesh make_mesh(int nx, int ny, int nz) {
         m.node_ids.push_back(1000 + node(i, j, k));
         m.initial_coordinates.insert(m.initial_coordinates.end(), {double(i), double(j), double(k)});
       }
-  ResultMesh::Block hex{"hex_part1", "hex8", 8, {}, {}, {}, {"damage", "triaxiality"}};
-  ResultMesh::Block tet{"tet_part2", "tet4", 4, {}, {}, {}, {}};
+  ResultMesh::Block hex{"hex_part1", "hex8", 8, {}, {}, {}, {"damage", "triaxiality"}, true, {}};
+  ResultMesh::Block tet{"tet_part2", "tet4", 4, {}, {}, {}, {}, true, {}};
   // Kuhn split of a cube (corner index = di + 2 dj + 4 dk) into 6 tets sharing diagonal 0-7.
   const int kuhn[6][4] = {{0, 1, 3, 7}, {0, 1, 7, 5}, {0, 2, 7, 3}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 7, 6}};
   for (int k = 0; k < nz; ++k)
@@ -115,7 +115,7 @@ struct StateData {
     v.velocity = velocity.data();
     for (const auto& b : blocks)
       v.blocks.push_back({b.stress.data(), b.plastic_strain.data(), b.history.empty() ? nullptr : b.history.data(),
-                          b.deleted.data()});
+                          b.deleted.data(), {}});
     return v;
   }
 };

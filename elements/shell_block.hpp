@@ -1,0 +1,131 @@
+#pragma once
+// *SECTION_SHELL ELFORM 2 (Belytschko-Lin-Tsay) elements of one part: the
+// per-element kernel of elements/shell_bt.hpp over a chunk, with the
+// through-thickness stresses, law states and stored hourglass forces in
+// contiguous arrays. Acts on translational and rotational DOFs.
+
+#include <cmath>
+#include <vector>
+
+#include "elements/shell_bt.hpp"
+#include "elements/structural_block.hpp"
+
+namespace hbm {
+
+template <class Law>
+class ShellBlock final : public StructuralBlock {
+ public:
+  /// `thickness`: per element (from *ELEMENT_SHELL_THICKNESS or the section's T1).
+  ShellBlock(Law law, shell::ShellParams p, std::vector<double> thickness)
+      : law_(std::move(law)), p_(p), t_(std::move(thickness)) {
+    kind = StructuralKind::shell;
+    npe = 4;
+    const std::size_t n = t_.size();
+    sigma_.assign(n * shell::kStressComponents * p_.nip, 0.0);
+    state_.assign(n * p_.nip, typename Law::State{});
+    if (p_.ihq >= 4) hg_.assign(n * shell::kHourglassForces, 0.0);
+    deleted.assign(n, 0);
+  }
+
+  bool rotational() const override { return true; }
+
+  void initialize(const double*) override {}
+
+  void add_mass(const double* x0, double* mass, double* inertia) const override {
+    for (int e = 0; e < size(); ++e) {
+      double X[4], Y[4], Z[4];
+      gather(x0, e, X, Y, Z);
+      const shell::NodalMass m = shell::lumped_mass(X, Y, Z, p_.rho, t_[e]);
+      for (int a = 0; a < 4; ++a) {
+        if (a == 3 && conn[4 * e + 3] == conn[4 * e + 2]) continue;  // triangle: slot 4 repeats node 3
+        mass[conn[4 * e + a]] += m.m[a];
+        if (inertia) inertia[conn[4 * e + a]] += m.inertia[a];
+      }
+    }
+  }
+
+  void initial_steps(const double* x0, const double*, const double*, std::vector<double>& dt) override {
+    dt.resize(size());
+    for (int e = 0; e < size(); ++e) {
+      double X[4], Y[4], Z[4];
+      gather(x0, e, X, Y, Z);
+      dt[e] = shell::critical_step(X, Y, Z, law_.elastic_modulus(), law_.poisson_ratio(), p_.rho);
+    }
+  }
+
+  void compute(int begin, int end, const StepContext& ctx, const NodeArrays& nodes, ChunkResult& out) override {
+    constexpr int S = shell::kStressComponents;
+    for (int e = begin; e < end; ++e) {
+      if (deleted[e]) continue;
+      shell::ShellNodes n;
+      for (int a = 0; a < 4; ++a) {
+        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
+        n.x[a] = nodes.x[i], n.y[a] = nodes.x[i + 1], n.z[a] = nodes.x[i + 2];
+        n.vx[a] = nodes.v[i], n.vy[a] = nodes.v[i + 1], n.vz[a] = nodes.v[i + 2];
+        n.wx[a] = nodes.w[i], n.wy[a] = nodes.w[i + 1], n.wz[a] = nodes.w[i + 2];
+      }
+      shell::ShellParams p = p_;
+      p.thickness = t_[e];
+      shell::ShellForces f;
+      const shell::StepResult r =
+          shell::bt_step(n, p, law_, ctx.dt, &sigma_[static_cast<std::size_t>(e) * S * p_.nip],
+                         &state_[static_cast<std::size_t>(e) * p_.nip],
+                         hg_.empty() ? nullptr : &hg_[static_cast<std::size_t>(e) * shell::kHourglassForces], f);
+      if (!r.ok) {
+        if (out.inverted_element < 0) out.inverted_element = e;
+        continue;
+      }
+      out.internal_energy += r.internal_energy;
+      out.hourglass_energy += r.hourglass_energy;
+      if (r.dt_crit < out.dt_min) out.dt_min = r.dt_crit, out.dt_min_element = e;
+      const bool tri = conn[4 * e + 3] == conn[4 * e + 2];
+      for (int a = 0; a < (tri ? 3 : 4); ++a) {
+        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
+        nodes.f[i] -= f.fx[a], nodes.f[i + 1] -= f.fy[a], nodes.f[i + 2] -= f.fz[a];
+        nodes.m[i] -= f.mx[a], nodes.m[i + 1] -= f.my[a], nodes.m[i + 2] -= f.mz[a];
+      }
+      if (tri) {  // the repeated node's share goes to node 3
+        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + 2]);
+        nodes.f[i] -= f.fx[3], nodes.f[i + 1] -= f.fy[3], nodes.f[i + 2] -= f.fz[3];
+        nodes.m[i] -= f.mx[3], nodes.m[i + 1] -= f.my[3], nodes.m[i + 2] -= f.mz[3];
+      }
+    }
+  }
+
+  /// Largest von Mises stress (plane stress part) over the thickness points.
+  void output(std::vector<double>& value) const override {
+    constexpr int S = shell::kStressComponents;
+    value.assign(size(), 0.0);
+    for (int e = 0; e < size(); ++e)
+      for (int k = 0; k < p_.nip; ++k) {
+        const double* s = &sigma_[(static_cast<std::size_t>(e) * p_.nip + k) * S];
+        const double vm = std::sqrt(s[0] * s[0] - s[0] * s[1] + s[1] * s[1] + 3 * (s[2] * s[2] + s[3] * s[3] + s[4] * s[4]));
+        value[e] = std::max(value[e], vm);
+      }
+  }
+  const char* output_name() const override { return "von_mises_max"; }
+  std::size_t bytes() const override {
+    return size() * (4 * sizeof(std::int32_t) + sizeof(int) + 1 + sizeof(double)) +
+           (sigma_.size() + hg_.size()) * sizeof(double) + state_.size() * sizeof(typename Law::State);
+  }
+
+  /// Through-thickness stresses of element e (5 per point, co-rotational, bottom first).
+  const double* stress(int e) const { return &sigma_[static_cast<std::size_t>(e) * shell::kStressComponents * p_.nip]; }
+
+ private:
+  void gather(const double* x, int e, double* X, double* Y, double* Z) const {
+    for (int a = 0; a < 4; ++a) {
+      const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
+      X[a] = x[i], Y[a] = x[i + 1], Z[a] = x[i + 2];
+    }
+  }
+
+  Law law_;
+  shell::ShellParams p_;
+  std::vector<double> t_;
+  std::vector<double> sigma_;
+  std::vector<typename Law::State> state_;
+  std::vector<double> hg_;
+};
+
+}  // namespace hbm
