@@ -4,6 +4,7 @@
 // through-thickness stresses, law states and stored hourglass forces in
 // contiguous arrays. Acts on translational and rotational DOFs.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -32,14 +33,26 @@ class ShellBlock final : public StructuralBlock {
   void initialize(const double*) override {}
 
   void add_mass(const double* x0, double* mass, double* inertia) const override {
+    const double E = law_.elastic_modulus(), nu = law_.poisson_ratio();
+    const double G = E / (2.0 * (1.0 + nu));
     for (int e = 0; e < size(); ++e) {
       double X[4], Y[4], Z[4];
       gather(x0, e, X, Y, Z);
       const shell::NodalMass m = shell::lumped_mass(X, Y, Z, p_.rho, t_[e]);
+      // The mode of uniform nodal rotation against transverse shear has
+      // omega^2 = 12 SHRF G / (rho (t^2 + A)) with I = m (t^2 + A)/12 at an interior
+      // node; it must not beat the membrane step L_s/c (omega = 2c/L_s), which
+      // needs I scaled by 3 SHRF (G/E)(1 - nu^2) L_s^2 / (t^2 + A) (about 1.24 for a
+      // square thin element, nu = 0). Free-edge nodes of a one-element-wide strip
+      // need about 1.5 times more (measured: TSSFAC 0.9 unstable with the interior
+      // factor, stable with 1.5 times it), so the factor is doubled.
+      const double A = shell_area(X, Y, Z), t = t_[e];
+      const double Ls = shell::characteristic_length(X, Y, Z, A);
+      const double s = std::max(1.0, 2.0 * 3.0 * p_.shear_factor * (G / E) * (1.0 - nu * nu) * Ls * Ls / (t * t + A));
       for (int a = 0; a < 4; ++a) {
         if (a == 3 && conn[4 * e + 3] == conn[4 * e + 2]) continue;  // triangle: slot 4 repeats node 3
         mass[conn[4 * e + a]] += m.m[a];
-        if (inertia) inertia[conn[4 * e + a]] += m.inertia[a];
+        if (inertia) inertia[conn[4 * e + a]] += s * m.inertia[a];
       }
     }
   }
@@ -113,6 +126,11 @@ class ShellBlock final : public StructuralBlock {
   const double* stress(int e) const { return &sigma_[static_cast<std::size_t>(e) * shell::kStressComponents * p_.nip]; }
 
  private:
+  static double shell_area(const double* X, const double* Y, const double* Z) {
+    shell::Geometry g;
+    return shell::corotational_geometry(X, Y, Z, g) ? g.area : 0.0;
+  }
+
   void gather(const double* x, int e, double* X, double* Y, double* Z) const {
     for (int a = 0; a < 4; ++a) {
       const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);

@@ -1,0 +1,144 @@
+// Belytschko-Tsay shells through the whole solver (blocks, rotational DOFs,
+// rotational SPC, loads, damping): cantilever strip under a tip load against
+// beam theory, and free-vibration energy balance. Units: mm, ms, kg, kN, GPa.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/simulation.hpp"
+#include "solver_test_models.hpp"
+
+namespace hbm {
+namespace {
+
+// A flat strip of nx x ny BT shells in the x-y plane, clamped at x = 0.
+Model strip(int nx, int ny, double L, double b, double t, int ihq) {
+  Model m;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      m.node_ids.push_back(static_cast<int>(m.node_ids.size()) + 1);
+      m.coordinates.insert(m.coordinates.end(), {L * i / nx, b * j / ny, 0.0});
+      m.node_loc.push_back({});
+    }
+  Material mat;
+  mat.id = 1;
+  mat.keyword = "*MAT_ELASTIC";
+  mat.params = test::elastic(7.85e-6, 210.0, 0.0);  // nu = 0: the strip bends as an Euler-Bernoulli beam
+  m.materials.push_back(mat);
+  SectionShell sec;
+  sec.elform = 2;
+  sec.nip = 2;
+  sec.shrf = 5.0 / 6.0;
+  sec.t = {t, t, t, t};
+  m.shell_sections.push_back(sec);
+  Part p;
+  p.id = 1;
+  p.section_kind = SectionKind::shell;
+  p.section_index = 0;
+  p.material_index = 0;
+  m.parts.push_back(p);
+  m.control.ihq = ihq;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i;
+      m.shells.id.push_back(static_cast<int>(m.shells.id.size()) + 1);
+      m.shells.part_index.push_back(0);
+      m.shells.nodes.push_back({a, a + 1, a + nx + 2, a + nx + 1});
+      m.shells.thickness.push_back({0, 0, 0, 0});
+      m.shells.loc.push_back({});
+    }
+  test::fix(m, test::nodes_where(m, [](double x, double, double) { return x == 0.0; }),
+            kDofX | kDofY | kDofZ | kDofRx | kDofRy | kDofRz);
+  return m;
+}
+
+double cantilever_tip_ratio(int ihq) {
+  const double L = 100.0, b = 10.0, t = 1.0, E = 210.0, rho = 7.85e-6, P = 1e-4;
+  Model m = strip(10, 2, L, b, t, ihq);
+  const int c = test::add_curve(m, {0.0, 1e9}, {1.0, 1.0});
+  const std::vector<int> tip = test::nodes_where(m, [&](double x, double, double) { return x == L; });
+  for (int n : tip) m.nodal_loads.push_back({n, 3, c, P / tip.size(), {}});
+  // Mass damping near critical for the first bending mode: it settles in a few periods.
+  const double I = b * t * t * t / 12.0;
+  const double w1 = 1.875104 * 1.875104 * std::sqrt(E * I / (rho * b * t * L * L * L * L));
+  MassDamping d;
+  d.value = 2.0 * w1;
+  m.damping.push_back(d);
+  m.control.end_time = 12 * 2 * M_PI / w1;
+  Simulation sim(m);
+  EXPECT_TRUE(sim.has_rotations());
+  while (!sim.finished()) sim.step();
+  double w = 0;
+  for (int n : tip) w += sim.coordinates()[3 * n + 2] / tip.size();
+  const double expected = P * L * L * L / (3 * E * I);
+  std::printf("BT cantilever IHQ %d: tip %.6g, PL^3/3EI %.6g, ratio %.5f\n", ihq, w, expected, w / expected);
+  return w / expected;
+}
+
+// Issue tolerance 3 %: one-point BT elements are exact for linear moment in
+// the limit; 10 elements leave about 1/(4 N^2) = 0.25 %, shear flexibility
+// (L/t = 100) adds ~1e-4, and the residual vibration after 12 damped periods
+// is below 1e-4.
+TEST(ShellSolver, CantileverStripTipDeflectionViscousHourglass) { EXPECT_NEAR(cantilever_tip_ratio(1), 1.0, 0.03); }
+TEST(ShellSolver, CantileverStripTipDeflectionStiffnessHourglass) { EXPECT_NEAR(cantilever_tip_ratio(4), 1.0, 0.03); }
+
+// Free vibration of a clamped strip started with a bending velocity field:
+// with stiffness hourglass control nothing dissipates, so kinetic + internal
+// + hourglass energy stays at the initial kinetic energy.
+TEST(ShellSolver, FreeVibrationConservesEnergy) {
+  Model m = strip(10, 2, 100.0, 10.0, 1.0, 4);
+  for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+    const double s = m.coordinates[3 * i] / 100.0;
+    m.initial_velocities.push_back({static_cast<int>(i), {0, 0, 0.05 * s * s}, {}});
+  }
+  m.control.end_cycle = 20000;
+  m.control.end_time = 1e9;
+  Simulation sim(m);
+  const double e0 = sim.energies().initial;
+  ASSERT_GT(e0, 0.0);
+  double worst = 0;
+  while (!sim.finished()) {
+    sim.step();
+    if (sim.cycle() % 500 == 0) {
+      sim.update_kinetic_energy();
+      worst = std::max(worst, std::abs(sim.energies().total() / e0 - 1.0));
+    }
+  }
+  std::printf("BT free vibration: worst energy error %.3g over 20000 cycles\n", worst);
+  // 0.5 %: the issue's energy-drift tolerance for the solid elements.
+  EXPECT_LT(worst, 0.005);
+}
+
+// A strip one element wide (every node on a free edge) at TSSFAC 0.9, with
+// and without a tip load: the rotational inertia scaling keeps the
+// transverse-shear rotation mode below the membrane step (without it this
+// case diverged within 50 cycles).
+TEST(ShellSolver, OneElementWideStripIsStableAtDefaultStepFactor) {
+  for (int load = 0; load < 2; ++load) {
+    Model m = strip(10, 1, 100.0, 10.0, 1.0, 4);
+    if (load) {
+      const int c = test::add_curve(m, {0.0, 1e9}, {1.0, 1.0});
+      for (int n : test::nodes_where(m, [&](double x, double, double) { return x == 100.0; }))
+        m.nodal_loads.push_back({n, 3, c, 5e-5, {}});
+    } else {
+      for (std::size_t i = 0; i < m.num_nodes(); ++i) {
+        const double s = m.coordinates[3 * i] / 100.0;
+        m.initial_velocities.push_back({static_cast<int>(i), {0, 0, 0.05 * s * s}, {}});
+      }
+    }
+    m.control.end_cycle = 20000;
+    m.control.end_time = 1e9;
+    Simulation sim(m);
+    ASSERT_NO_THROW(while (!sim.finished()) sim.step()) << "load " << load;
+    sim.update_kinetic_energy();
+    // Bounded: the tip moves less than the strip is long (a diverging run blows up by orders of magnitude).
+    EXPECT_LT(std::abs(sim.coordinates()[3 * 10 + 2]), 10.0) << "load " << load;
+    if (!load) {
+      EXPECT_NEAR(sim.energies().total() / sim.energies().initial, 1.0, 0.005);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hbm
