@@ -17,6 +17,15 @@ const char* formulation_name(SolidFormulation f) {
   }
   return "?";
 }
+const char* structural_name(StructuralKind k) {
+  switch (k) {
+    case StructuralKind::truss: return "truss (ELFORM 3)";
+    case StructuralKind::discrete: return "discrete";
+    case StructuralKind::shell: return "shell BT (ELFORM 2)";
+    case StructuralKind::beam: return "beam";
+  }
+  return "?";
+}
 }  // namespace
 
 int check(const CheckArgs& args) {
@@ -27,12 +36,19 @@ int check(const CheckArgs& args) {
     Simulation sim(m);
     fmt::print("deck: {}\ntitle: {}\nfiles read: {}\n\nkeywords:\n", args.deck, m.title, m.files.size());
     for (const auto& [kw, n] : m.keyword_counts) fmt::print("  {:<40} {:>10}\n", kw, n);
-    fmt::print("\nnodes: {}\nsolid elements: {}\n\nparts:\n", m.num_nodes(), m.solids.size());
+    fmt::print("\nnodes: {}\nsolid elements: {}\nshell elements: {}\nbeam elements: {}\ndiscrete elements: {}\n"
+               "nodal masses: {}\nnodal inertias: {}\n\nparts:\n",
+               m.num_nodes(), m.solids.size(), m.shells.size(), m.beams.size(), m.discretes.size(),
+               m.nodal_masses.size(), m.nodal_inertias.size());
     std::map<int, std::map<std::string, long>> per_part;
     std::map<std::string, long> per_type;
     for (const auto& b : sim.blocks()) {
       per_part[b->part_index][formulation_name(b->formulation)] += b->size();
       per_type[formulation_name(b->formulation)] += b->size();
+    }
+    for (const auto& b : sim.structural_blocks()) {
+      per_part[b->part_index][structural_name(b->kind)] += b->size();
+      per_type[structural_name(b->kind)] += b->size();
     }
     for (const auto& [pi, types] : per_part) {
       const Part& p = m.parts[pi];
@@ -47,7 +63,7 @@ int check(const CheckArgs& args) {
     fmt::print("initial time step: {:.6g} (TSSFAC {:.3g})\n", sim.next_dt(), m.control.tssfac);
     fmt::print("\nsmallest element steps (undeformed, before TSSFAC and mass scaling):\n");
     for (const ElementStep& s : sim.smallest_steps(10))
-      fmt::print("  element {:>10}  part {:>8}  dt {:.6g}\n", s.element_id, s.part_id, s.dt);
+      fmt::print("  {:<18} {:>10}  part {:>8}  dt {:.6g}\n", s.keyword, s.element_id, s.part_id, s.dt);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kBadInput;

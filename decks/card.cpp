@@ -1,5 +1,7 @@
 #include "decks/card.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -141,7 +143,7 @@ int Card::whole(std::size_t i, int def) const {
   if (i >= layout_.size() || text_[i].empty()) return def;
   const double v = real(i, static_cast<double>(def));
   if (v != std::floor(v) || std::fabs(v) > 2.0e9) {
-    error(i, "'" + std::string(text_[i]) + "' is not a whole number");
+    error(i, fmt::format("'{}' is not a whole number", text_[i]));
     return def;
   }
   return static_cast<int>(v);

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "decks/card.hpp"
 #include "decks/registry.hpp"
 #include "decks/text.hpp"
@@ -495,8 +497,9 @@ void refuse_option(Keyword& kw) {
   std::string base = "*ELEMENT_BEAM";
   for (const char* b : {"ELEMENT_SHELL", "ELEMENT_DISCRETE", "ELEMENT_INERTIA"})
     if (starts_with(kw.name, b)) base = std::string("*") + b;
-  kw.ctx.error(kw.line, "", "*" + std::string(kw.name) + " is not supported (only the plain " + base +
-                                (base == "*ELEMENT_SHELL" ? " and *ELEMENT_SHELL_THICKNESS" : "") + " is read)");
+  kw.ctx.error(kw.line, "",
+               fmt::format("*{} is not supported (only the plain {}{} is read)", kw.name, base,
+                           base == "*ELEMENT_SHELL" ? " and *ELEMENT_SHELL_THICKNESS" : ""));
   kw.block.skip();
 }
 

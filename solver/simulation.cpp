@@ -414,11 +414,11 @@ double Simulation::total_mass() const { return std::accumulate(mass_.begin(), ma
 std::vector<ElementStep> Simulation::smallest_steps(std::size_t count) const {
   std::vector<int> order(initial_steps_.size());
   std::iota(order.begin(), order.end(), 0);
-  count = std::min(count, order.size());
-  std::partial_sort(order.begin(), order.begin() + count, order.end(),
+  const std::size_t solid_count = std::min(count, order.size());
+  std::partial_sort(order.begin(), order.begin() + solid_count, order.end(),
                     [&](int a, int b) { return initial_steps_[a] < initial_steps_[b]; });
   std::vector<ElementStep> out;
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = 0; i < solid_count; ++i) {
     const int e = order[i];
     out.push_back({model_.solids.id[e], model_.parts[model_.solids.part_index[e]].id, initial_steps_[e]});
   }

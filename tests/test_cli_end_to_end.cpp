@@ -230,4 +230,43 @@ TEST(Cli, KilledRunLeavesCompletedStatesReadable) {
   fs::remove_all(dir);
 }
 
+// The structural example (BT shells on rotational DOFs, a truss, a grounded
+// spring and damper, a nodal mass, gravity) runs, writes one states.h5 block
+// per structural part with its result field, and gives bitwise-identical files
+// for 1 and 2 threads.
+TEST(Cli, StructuralExampleWritesShellTrussAndSpringBlocks) {
+  const fs::path dir = temp_dir("structural");
+  const std::string deck = std::string(HBM_SOURCE_DIR) + "/examples/structural.k";
+  const Result a = run("solve " + deck + " --out " + (dir / "t1").string() + " --threads 1 -q");
+  const Result b = run("solve " + deck + " --out " + (dir / "t2").string() + " --threads 2 -q");
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  EXPECT_TRUE(slurp(dir / "t1/states.h5") == slurp(dir / "t2/states.h5"));
+  EXPECT_TRUE(slurp(dir / "t1/history.h5") == slurp(dir / "t2/history.h5"));
+  hid_t f = H5Fopen((dir / "t1/states.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  for (const char* path : {"states/000010/part1_shell/von_mises_max", "states/000010/part2_truss/axial_force",
+                           "states/000010/part3_discrete/axial_force", "states/000010/part4_discrete/axial_force",
+                           "mesh/blocks/part1_shell/connectivity"})
+    EXPECT_GT(H5Lexists(f, path, H5P_DEFAULT), 0) << path;
+  // Gravity pulls the mass away from its ground point, so the grounded spring
+  // is in tension; the sagging strip pushes on the hanger. Both stay of the
+  // order of the weight 0.01 kg x 9.81e-3 (no instability, no sign flip).
+  auto last = [&](const char* path) {
+    hid_t d = H5Dopen(f, path, H5P_DEFAULT);
+    double v = 0;
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v);
+    H5Dclose(d);
+    return v;
+  };
+  const double spring = last("states/000010/part3_discrete/axial_force");
+  const double truss = last("states/000010/part2_truss/axial_force");
+  H5Fclose(f);
+  const double weight = 0.01 * 9.81e-3;
+  EXPECT_GT(spring, 0.0);
+  EXPECT_LT(spring, 10 * weight);
+  EXPECT_LT(std::abs(truss), 10 * weight);
+  fs::remove_all(dir);
+}
+
 }  // namespace
