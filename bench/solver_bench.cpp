@@ -37,6 +37,7 @@
 #include "solver/chunking.hpp"
 #include "solver/model.hpp"
 #include "solver/simulation.hpp"
+#include "structural_cases.hpp"
 
 namespace hbm::bench {
 namespace {
@@ -105,7 +106,8 @@ Options parse(int argc, char** argv) {
     } else if (a == "--types") {
       o.types = split_list(v);
       for (const auto& t : o.types)
-        if (t != "hex8" && t != "tet4") usage(fmt::format("--types: unknown element type '{}' (hex8, tet4)", t));
+        if (t != "hex8" && t != "tet4" && !is_structural_type(t))
+          usage(fmt::format("--types: unknown element type '{}' (hex8, tet4, shell, truss, spring)", t));
     } else if (a == "--cycles") {
       o.cycles = parse_long(a, v);
     } else if (a == "--min-seconds") {
@@ -309,18 +311,22 @@ struct ElementPass {
   ChunkSchedule schedule;
   std::vector<ChunkResult> results;
   AlignedVector<double> f;  // aligned like Simulation::f_
+  AlignedVector<double> m;  // moments, when the model has rotational DOFs
 
   explicit ElementPass(const Simulation& sim) {
     std::vector<ElementBlock*> raw;
     for (const auto& b : sim.blocks()) raw.push_back(b.get());
+    for (const auto& b : sim.structural_blocks()) raw.push_back(b.get());
     schedule = make_chunk_schedule(raw, static_cast<int>(sim.num_nodes()), default_chunk_size(sim.num_elements()));
     results.resize(schedule.chunks.size());
     f.assign(3 * sim.num_nodes(), 0.0);
+    if (sim.has_rotations()) m.assign(3 * sim.num_nodes(), 0.0);
   }
 
   void run(const Simulation& sim) {
     const NodeArrays nodes{sim.coordinates().data(), sim.half_step_velocities().data(),
-                           sim.initial_coordinates().data(), f.data()};
+                           sim.initial_coordinates().data(), f.data(),
+                           sim.has_rotations() ? sim.angular_velocities().data() : nullptr, m.empty() ? nullptr : m.data()};
     StepContext ctx;
     ctx.dt = sim.next_dt();
     ctx.time = sim.time();
@@ -393,9 +399,19 @@ int run(int argc, char** argv) {
   for (const std::string& type : opt.types) {
     for (long size : opt.sizes) {
       const auto tb = Clock::now();
-      BoxCase bc = make_case(type, size, opt.tet_split);
+      const bool structural = is_structural_type(type);
+      BoxCase bc;
+      if (structural) {
+        std::array<int, 2> g{};
+        bc.type = type;
+        bc.model = make_structural_model(type, size, g);
+        bc.dims = {g[0], g[1], 0};
+      } else {
+        bc = make_case(type, size, opt.tet_split);
+      }
       const double mesh_s = seconds_since(tb);
-      const long ne = static_cast<long>(bc.model.solids.size());
+      const long ne = static_cast<long>(bc.model.solids.size() + bc.model.shells.size() + bc.model.beams.size() +
+                                        bc.model.discretes.size());
       const long nn = static_cast<long>(bc.model.num_nodes());
       std::fprintf(stderr, "%s %ld elements (%dx%dx%d cells), %ld nodes: mesh %.2f s\n", type.c_str(), ne, bc.dims[0],
                    bc.dims[1], bc.dims[2], nn, mesh_s);
@@ -420,12 +436,14 @@ int run(int argc, char** argv) {
         row.build_s = seconds_since(t0);
         row.rss_b = static_cast<double>(rss_bytes() - rss0) / ne;
         row.state_b = static_cast<double>(sim.state_bytes()) / ne;
-        if (ti == 0) {
+        if (ti == 0 && !structural) {
           // The mesh fills the box exactly once: total mass = rho * volume.
           const double expect = 7.85e-6 * bc.dims[0] * bc.dims[1] * bc.dims[2];
           if (std::abs(sim.total_mass() - expect) > 1e-9 * expect)
             std::fprintf(stderr, "warning: %s mesh mass %.9g differs from rho*V = %.9g\n", type.c_str(),
                          sim.total_mass(), expect);
+        }
+        if (ti == 0) {
           for (long c = 0; c < opt.warmup; ++c) sim.step();
           if (cycles == 0) {
             // Calibrate on this thread count, then size a repetition so that
@@ -504,7 +522,7 @@ int run(int argc, char** argv) {
         all_deterministic = all_deterministic && case_deterministic;
         determinism.push_back(fmt::format("{} {}: {}", type, ne, case_deterministic ? "yes" : "no"));
       }
-      if (!opt.deck_dir.empty()) {
+      if (!opt.deck_dir.empty() && !structural) {
         const auto path = std::filesystem::path(opt.deck_dir) / fmt::format("box_{}_{}.k", type, size);
         write_deck(bc, path, warm_total + cycles * opt.repeat);
         std::fprintf(stderr, "  wrote %s\n", path.c_str());

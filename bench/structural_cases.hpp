@@ -1,0 +1,118 @@
+#pragma once
+// Benchmark meshes of the structural elements, on a flat nx x ny grid of 1 mm
+// spacing in the x-y plane (steel, mm-ms-kg-GPa):
+//   shell  BT shells (ELFORM 2, NIP 2, t = 0.5 mm, *MAT_ELASTIC), one per cell;
+//   truss  trusses (ELFORM 3, A = 0.1 mm^2, *MAT_ELASTIC) along every grid edge;
+//   spring linear springs (*MAT_SPRING_ELASTIC) along every grid edge, with a
+//          nodal mass on every node (*ELEMENT_MASS).
+// Every node gets a deforming initial velocity (in-plane shear and stretch,
+// out-of-plane bending for shells) so that every element works.
+
+#include <cmath>
+#include <string>
+
+#include "solver/model.hpp"
+
+namespace hbm::bench {
+
+/// Grid size for `elements` elements of `type` (shell: nx ny cells; edges: about 2 nx ny).
+inline std::array<int, 2> structural_grid(const std::string& type, long elements) {
+  const double cells = type == "shell" ? static_cast<double>(elements) : 0.5 * static_cast<double>(elements);
+  const int n = std::max(2, static_cast<int>(std::lround(std::sqrt(cells))));
+  return {n, n};
+}
+
+inline bool is_structural_type(const std::string& type) { return type == "shell" || type == "truss" || type == "spring"; }
+
+inline Model make_structural_model(const std::string& type, long elements, std::array<int, 2>& dims) {
+  dims = structural_grid(type, elements);
+  const int nx = dims[0], ny = dims[1];
+  Model m;
+  m.title = "hbm_solver_bench " + type;
+  m.files = {"<bench>"};
+  auto node = [&](int i, int j) { return i + (nx + 1) * j; };
+  constexpr double kTwoPi = 6.283185307179586;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const int index = static_cast<int>(m.node_ids.size());
+      m.node_ids.push_back(index + 1);
+      m.coordinates.insert(m.coordinates.end(), {double(i), double(j), 0.0});
+      m.node_loc.push_back({0, 0});
+      const double x = double(i) / nx, y = double(j) / ny;
+      std::array<double, 3> v{0.3 * std::sin(kTwoPi * y) + 0.2 * x, 0.2 * std::sin(kTwoPi * x) - 0.1 * y,
+                              type == "shell" ? 0.5 * std::sin(kTwoPi * x) * std::sin(kTwoPi * y) : 0.0};
+      m.initial_velocities.push_back({index, v, {0, 0}});
+    }
+  Material mat;
+  mat.id = 1;
+  Part part;
+  part.id = 1;
+  part.section_index = 0;
+  part.material_index = 0;
+  if (type == "shell") {
+    MatElasticParams el;
+    el.rho = 7.85e-6, el.E = 210.0, el.nu = 0.3;
+    mat.keyword = "*MAT_ELASTIC";
+    mat.params = el;
+    SectionShell sec;
+    sec.id = 1, sec.elform = 2, sec.nip = 2, sec.shrf = 5.0 / 6.0, sec.t = {0.5, 0.5, 0.5, 0.5};
+    m.shell_sections.push_back(sec);
+    part.section_kind = SectionKind::shell;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        m.shells.id.push_back(static_cast<int>(m.shells.id.size()) + 1);
+        m.shells.part_index.push_back(0);
+        m.shells.nodes.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)});
+        m.shells.thickness.push_back({0, 0, 0, 0});
+        m.shells.loc.push_back({0, 0});
+      }
+  } else {
+    const bool truss = type == "truss";
+    if (truss) {
+      MatElasticParams el;
+      el.rho = 7.85e-6, el.E = 210.0, el.nu = 0.3;
+      mat.keyword = "*MAT_ELASTIC";
+      mat.params = el;
+      SectionBeam sec;
+      sec.id = 1, sec.elform = 3, sec.a = 0.1;
+      m.beam_sections.push_back(sec);
+      part.section_kind = SectionKind::beam;
+    } else {
+      mat.keyword = "*MAT_SPRING_ELASTIC";
+      mat.params = MatSpringElasticParams{0, 2.0};
+      m.discrete_sections.push_back(SectionDiscrete{});
+      part.section_kind = SectionKind::discrete;
+      for (std::size_t n = 0; n < m.node_ids.size(); ++n) m.nodal_masses.push_back({0, static_cast<int>(n), 1e-6, {0, 0}});
+    }
+    auto edge = [&](int a, int b) {
+      if (truss) {
+        m.beams.id.push_back(static_cast<int>(m.beams.id.size()) + 1);
+        m.beams.part_index.push_back(0);
+        m.beams.nodes.push_back({a, b, -1});
+        m.beams.loc.push_back({0, 0});
+      } else {
+        DiscreteElements& d = m.discretes;
+        d.id.push_back(static_cast<int>(d.id.size()) + 1);
+        d.part_index.push_back(0);
+        d.nodes.push_back({a, b});
+        d.vid.push_back(0);
+        d.scale.push_back(1.0);
+        d.offset.push_back(0.0);
+        d.loc.push_back({0, 0});
+      }
+    };
+    // Edges in cell order (the two edges leaving each node), so that element
+    // numbering follows node numbering as in a meshed part.
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        if (i < nx) edge(node(i, j), node(i + 1, j));
+        if (j < ny) edge(node(i, j), node(i, j + 1));
+      }
+  }
+  m.materials.push_back(mat);
+  m.parts.push_back(part);
+  m.control.end_time = 1e30;
+  return m;
+}
+
+}  // namespace hbm::bench
