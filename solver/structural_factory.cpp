@@ -5,6 +5,7 @@
 #include <map>
 
 #include "elements/discrete.hpp"
+#include "elements/membrane_block.hpp"
 #include "elements/shell_block.hpp"
 #include "elements/truss.hpp"
 #include "solver/simulation.hpp"
@@ -87,11 +88,71 @@ std::unique_ptr<StructuralBlock> make_discrete(const Model& m, const Part& part,
       discrete_law(m, part));
 }
 
+std::vector<double> shell_thicknesses(const Model& m, const SectionShell& sec, const std::vector<int>& elems) {
+  std::vector<double> t;
+  for (int e : elems) {
+    const auto& te = m.shells.thickness[e];
+    const auto& tt = te[0] > 0 ? te : sec.t;
+    // Nodal thicknesses enter as their mean (no thickness variation over the element).
+    const bool tri = m.shells.nodes[e][3] == m.shells.nodes[e][2];
+    const double mean = tri ? (tt[0] + tt[1] + tt[2]) / 3.0 : 0.25 * (tt[0] + tt[1] + tt[2] + tt[3]);
+    if (!(mean > 0.0))
+      reject(m, m.shells.loc[e], fmt::format("*ELEMENT_SHELL {}: thickness must be > 0", m.shells.id[e]));
+    t.push_back(mean);
+  }
+  return t;
+}
+
+// *SECTION_SHELL ELFORM 5: Belytschko-Tsay membrane with *MAT_ELASTIC or *MAT_FABRIC (basic form).
+std::unique_ptr<StructuralBlock> make_membrane(const Model& m, const Part& part, const SectionShell& sec,
+                                               const std::vector<int>& elems) {
+  const Material& mat = m.materials[part.material_index];
+  MembraneParams p{};
+  p.ihq = m.control.ihq > 0 ? m.control.ihq : 1;
+  p.qm = m.control.qh;
+  if (part.hourglass_index >= 0) {
+    const Hourglass& h = m.hourglasses[part.hourglass_index];
+    if (h.ihq > 0) p.ihq = h.ihq;
+    p.qm = h.qm;
+  }
+  if (p.ihq > 5)
+    reject(m, part.loc, fmt::format("*PART {}: hourglass type IHQ {} is not implemented for membranes (1-5 are)",
+                                    part.id, p.ihq));
+  std::vector<double> t = shell_thicknesses(m, sec, elems);
+  if (const auto* el = std::get_if<MatElasticParams>(&mat.params)) {
+    p.rho = el->rho;
+    return std::make_unique<MembraneBlock<membrane::ElasticLaw>>(membrane::ElasticLaw{el->E, el->nu}, p, std::move(t));
+  }
+  const auto* fb = std::get_if<MatFabricParams>(&mat.params);
+  if (!fb)
+    reject(m, mat.loc, fmt::format("{} on membrane part {}: membranes (*SECTION_SHELL ELFORM 5) support *MAT_ELASTIC "
+                                   "and *MAT_FABRIC",
+                                   material_name(mat), part.id));
+  if (fb->aopt != 0.0)
+    reject(m, mat.loc, fmt::format("{}: field AOPT: AOPT {:g} is not implemented (AOPT 0, axes from the element's "
+                                   "first side, is)",
+                                   material_name(mat), fb->aopt));
+  if (fb->form != 0.0 && fb->form != 1.0 && fb->form != 12.0 && fb->form != 14.0)
+    reject(m, mat.loc, fmt::format("{}: field FORM: FORM {:g} is not implemented (0, 1, 12, 14 run as the basic "
+                                   "linear orthotropic form)",
+                                   material_name(mat), fb->form));
+  if (fb->cse != 0.0 && fb->cse != 1.0)
+    reject(m, mat.loc, fmt::format("{}: field CSE: must be 0 or 1, got {:g}", material_name(mat), fb->cse));
+  if (!(fb->ea > 0.0) || !(fb->eb > 0.0) || !(fb->gab > 0.0))
+    reject(m, mat.loc, fmt::format("{}: fields EA/EB/GAB: must be > 0", material_name(mat)));
+  membrane::FabricLaw law{fb->ea, fb->eb, fb->prba, fb->gab, fb->cse == 1.0};
+  if (!(law.nu_ab() * fb->prba < 1.0))
+    reject(m, mat.loc, fmt::format("{}: field PRBA: nu_ab nu_ba = PRBA^2 EA/EB must be < 1", material_name(mat)));
+  p.rho = fb->rho;
+  return std::make_unique<MembraneBlock<membrane::FabricLaw>>(law, p, std::move(t));
+}
+
 std::unique_ptr<StructuralBlock> make_shell(const Model& m, const Part& part, const std::vector<int>& elems) {
   const SectionShell& sec = m.shell_sections[part.section_index];
+  if (sec.elform == 5) return make_membrane(m, part, sec, elems);
   if (sec.elform != 2)
     reject(m, sec.loc, fmt::format("*SECTION_SHELL {}: field ELFORM: ELFORM {} is read but not yet computed by the "
-                                   "solver (Belytschko-Tsay, ELFORM 2, is)",
+                                   "solver (Belytschko-Tsay, ELFORM 2, and its membrane, ELFORM 5, are)",
                                    sec.id, sec.elform));
   const Material& mat = m.materials[part.material_index];
   const auto* el = std::get_if<MatElasticParams>(&mat.params);
