@@ -2,6 +2,7 @@
 // Benchmark meshes of the structural elements, on a flat nx x ny grid of 1 mm
 // spacing in the x-y plane (steel, mm-ms-kg-GPa):
 //   shell  BT shells (ELFORM 2, NIP 2, t = 0.5 mm, *MAT_ELASTIC), one per cell;
+//   membrane BT membranes (ELFORM 5, t = 0.5 mm, *MAT_ELASTIC), one per cell, in-plane motion only;
 //   truss  trusses (ELFORM 3, A = 0.1 mm^2, *MAT_ELASTIC) along every grid edge;
 //   spring linear springs (*MAT_SPRING_ELASTIC) along every grid edge, with a
 //          nodal mass on every node (*ELEMENT_MASS).
@@ -17,12 +18,15 @@ namespace hbm::bench {
 
 /// Grid size for `elements` elements of `type` (shell: nx ny cells; edges: about 2 nx ny).
 inline std::array<int, 2> structural_grid(const std::string& type, long elements) {
-  const double cells = type == "shell" ? static_cast<double>(elements) : 0.5 * static_cast<double>(elements);
+  const bool quads = type == "shell" || type == "membrane";
+  const double cells = quads ? static_cast<double>(elements) : 0.5 * static_cast<double>(elements);
   const int n = std::max(2, static_cast<int>(std::lround(std::sqrt(cells))));
   return {n, n};
 }
 
-inline bool is_structural_type(const std::string& type) { return type == "shell" || type == "truss" || type == "spring"; }
+inline bool is_structural_type(const std::string& type) {
+  return type == "shell" || type == "membrane" || type == "truss" || type == "spring";
+}
 
 inline Model make_structural_model(const std::string& type, long elements, std::array<int, 2>& dims) {
   dims = structural_grid(type, elements);
@@ -49,13 +53,14 @@ inline Model make_structural_model(const std::string& type, long elements, std::
   part.id = 1;
   part.section_index = 0;
   part.material_index = 0;
-  if (type == "shell") {
+  if (type == "shell" || type == "membrane") {
     MatElasticParams el;
     el.rho = 7.85e-6, el.E = 210.0, el.nu = 0.3;
     mat.keyword = "*MAT_ELASTIC";
     mat.params = el;
     SectionShell sec;
-    sec.id = 1, sec.elform = 2, sec.nip = 2, sec.shrf = 5.0 / 6.0, sec.t = {0.5, 0.5, 0.5, 0.5};
+    sec.id = 1, sec.elform = type == "shell" ? 2 : 5, sec.nip = type == "shell" ? 2 : 1, sec.shrf = 5.0 / 6.0;
+    sec.t = {0.5, 0.5, 0.5, 0.5};
     m.shell_sections.push_back(sec);
     part.section_kind = SectionKind::shell;
     for (int j = 0; j < ny; ++j)

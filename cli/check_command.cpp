@@ -22,6 +22,7 @@ const char* structural_name(StructuralKind k) {
     case StructuralKind::truss: return "truss (ELFORM 3)";
     case StructuralKind::discrete: return "discrete";
     case StructuralKind::shell: return "shell BT (ELFORM 2)";
+    case StructuralKind::membrane: return "membrane (ELFORM 5)";
     case StructuralKind::beam: return "beam";
   }
   return "?";

@@ -98,7 +98,7 @@ class MembraneBlock final : public StructuralBlock {
 
   MembraneBlock(Law law, MembraneParams p, std::vector<double> thickness)
       : law_(std::move(law)), p_(p), t_(std::move(thickness)) {
-    kind = StructuralKind::shell;
+    kind = StructuralKind::membrane;
     npe = 4;
     const std::size_t n = t_.size();
     sigma_.assign(n * S, 0.0);

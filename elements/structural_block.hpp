@@ -12,7 +12,7 @@
 namespace hbm {
 
 /// What kind of structural element a block holds (for messages and output).
-enum class StructuralKind { truss, discrete, shell, beam };
+enum class StructuralKind { truss, discrete, shell, membrane, beam };
 
 class StructuralBlock : public ElementBlock {
  public:

@@ -40,9 +40,11 @@ ResultMesh make_result_mesh(const Simulation& sim) {
   for (const auto& b : sim.structural_blocks()) {
     ResultMesh::Block rb;
     const Part& part = m.parts[b->part_index];
-    const bool discrete = b->kind == StructuralKind::discrete, shell = b->kind == StructuralKind::shell;
+    const bool discrete = b->kind == StructuralKind::discrete;
+    const bool shell = b->kind == StructuralKind::shell || b->kind == StructuralKind::membrane;
     rb.element_type = shell ? "quad4" : "line2";
-    rb.name = fmt::format("part{}_{}", part.id, discrete ? "discrete" : shell ? "shell" : "truss");
+    rb.name = fmt::format("part{}_{}", part.id,
+                          discrete ? "discrete" : b->kind == StructuralKind::membrane ? "membrane" : shell ? "shell" : "truss");
     rb.nodes_per_element = shell ? 4 : 2;
     for (int e : b->element_index) {
       rb.element_ids.push_back(discrete ? m.discretes.id[e] : shell ? m.shells.id[e] : m.beams.id[e]);

@@ -30,7 +30,8 @@ ElementRef element_ref(const Model& m, const StructuralBlock& b, int e) {
   const int i = b.element_index[e];
   switch (b.kind) {
     case StructuralKind::discrete: return {"*ELEMENT_DISCRETE", m.discretes.id[i], m.discretes.loc[i]};
-    case StructuralKind::shell: return {"*ELEMENT_SHELL", m.shells.id[i], m.shells.loc[i]};
+    case StructuralKind::shell:
+    case StructuralKind::membrane: return {"*ELEMENT_SHELL", m.shells.id[i], m.shells.loc[i]};
     default: return {"*ELEMENT_BEAM", m.beams.id[i], m.beams.loc[i]};
   }
 }
