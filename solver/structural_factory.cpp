@@ -103,21 +103,26 @@ std::vector<double> shell_thicknesses(const Model& m, const SectionShell& sec, c
   return t;
 }
 
+/// IHQ and QM of a shell or membrane part: its *HOURGLASS, else *CONTROL_HOURGLASS; 1-5 only.
+void shell_hourglass(const Model& m, const Part& part, const char* what, int& ihq, double& qm) {
+  ihq = m.control.ihq > 0 ? m.control.ihq : 1;
+  qm = m.control.qh;
+  if (part.hourglass_index >= 0) {
+    const Hourglass& h = m.hourglasses[part.hourglass_index];
+    if (h.ihq > 0) ihq = h.ihq;
+    qm = h.qm;
+  }
+  if (ihq > 5)
+    reject(m, part.loc, fmt::format("*PART {}: hourglass type IHQ {} is not implemented for {} (1-5 are)", part.id, ihq,
+                                    what));
+}
+
 // *SECTION_SHELL ELFORM 5: Belytschko-Tsay membrane with *MAT_ELASTIC or *MAT_FABRIC (basic form).
 std::unique_ptr<StructuralBlock> make_membrane(const Model& m, const Part& part, const SectionShell& sec,
                                                const std::vector<int>& elems) {
   const Material& mat = m.materials[part.material_index];
   MembraneParams p{};
-  p.ihq = m.control.ihq > 0 ? m.control.ihq : 1;
-  p.qm = m.control.qh;
-  if (part.hourglass_index >= 0) {
-    const Hourglass& h = m.hourglasses[part.hourglass_index];
-    if (h.ihq > 0) p.ihq = h.ihq;
-    p.qm = h.qm;
-  }
-  if (p.ihq > 5)
-    reject(m, part.loc, fmt::format("*PART {}: hourglass type IHQ {} is not implemented for membranes (1-5 are)",
-                                    part.id, p.ihq));
+  shell_hourglass(m, part, "membranes", p.ihq, p.qm);
   std::vector<double> t = shell_thicknesses(m, sec, elems);
   if (const auto* el = std::get_if<MatElasticParams>(&mat.params)) {
     p.rho = el->rho;
@@ -167,27 +172,8 @@ std::unique_ptr<StructuralBlock> make_shell(const Model& m, const Part& part, co
                                    sec.id));
   p.shear_factor = sec.shrf > 0 ? sec.shrf : 1.0;
   p.rho = el->rho;
-  p.ihq = m.control.ihq > 0 ? m.control.ihq : 1;
-  p.qm = m.control.qh;
-  if (part.hourglass_index >= 0) {
-    const Hourglass& h = m.hourglasses[part.hourglass_index];
-    if (h.ihq > 0) p.ihq = h.ihq;
-    p.qm = h.qm;
-  }
-  if (p.ihq > 5)
-    reject(m, part.loc, fmt::format("*PART {}: hourglass type IHQ {} is not implemented for shells (1-5 are)", part.id,
-                                    p.ihq));
-  std::vector<double> t;
-  for (int e : elems) {
-    const auto& te = m.shells.thickness[e];
-    const auto& tt = te[0] > 0 ? te : sec.t;
-    // Nodal thicknesses enter as their mean (no thickness variation over the element).
-    const bool tri = m.shells.nodes[e][3] == m.shells.nodes[e][2];
-    const double mean = tri ? (tt[0] + tt[1] + tt[2]) / 3.0 : 0.25 * (tt[0] + tt[1] + tt[2] + tt[3]);
-    if (!(mean > 0.0))
-      reject(m, m.shells.loc[e], fmt::format("*ELEMENT_SHELL {}: thickness must be > 0", m.shells.id[e]));
-    t.push_back(mean);
-  }
+  shell_hourglass(m, part, "shells", p.ihq, p.qm);
+  std::vector<double> t = shell_thicknesses(m, sec, elems);
   p.thickness = t.empty() ? 0.0 : t[0];
   return std::make_unique<ShellBlock<shell::ShellElasticLaw>>(shell::ShellElasticLaw{el->E, el->nu}, p, std::move(t));
 }
