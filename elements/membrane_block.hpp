@@ -18,8 +18,7 @@
 #include <cmath>
 #include <vector>
 
-#include "elements/shell_bt.hpp"
-#include "elements/structural_block.hpp"
+#include "elements/shell_like_block.hpp"
 
 namespace hbm {
 
@@ -92,19 +91,17 @@ struct MembraneParams {
 };
 
 template <class Law>
-class MembraneBlock final : public StructuralBlock {
+class MembraneBlock final : public ShellLikeBlock {
  public:
   static constexpr int S = 3;  ///< stored stress components per element (xx, yy, xy co-rotational)
 
   MembraneBlock(Law law, MembraneParams p, std::vector<double> thickness)
-      : law_(std::move(law)), p_(p), t_(std::move(thickness)) {
+      : ShellLikeBlock(std::move(thickness)), law_(std::move(law)), p_(p) {
     kind = StructuralKind::membrane;
-    npe = 4;
     const std::size_t n = t_.size();
     sigma_.assign(n * S, 0.0);
     state_.assign(n, typename Law::State{});
     if (p_.ihq >= 4) hg_.assign(n * 2, 0.0);
-    deleted.assign(n, 0);
   }
 
   bool rotational() const override { return false; }
@@ -115,11 +112,7 @@ class MembraneBlock final : public StructuralBlock {
     for (int e = 0; e < size(); ++e) {
       double X[4], Y[4], Z[4];
       gather(x0, e, X, Y, Z);
-      const shell::NodalMass m = shell::lumped_mass(X, Y, Z, p_.rho, t_[e]);
-      for (int a = 0; a < 4; ++a) {
-        if (a == 3 && conn[4 * e + 3] == conn[4 * e + 2]) continue;
-        mass[conn[4 * e + a]] += m.m[a];
-      }
+      add_lumped_mass(X, Y, Z, e, p_.rho, mass, nullptr, 1.0);
     }
   }
 
@@ -188,15 +181,7 @@ class MembraneBlock final : public StructuralBlock {
       shell::to_global(gc, shell::local_forces(gc, R, hq), f);
       const double dtc = ls / c;
       if (dtc < out.dt_min) out.dt_min = dtc, out.dt_min_element = e;
-      const bool tri = conn[4 * e + 3] == conn[4 * e + 2];
-      for (int a = 0; a < (tri ? 3 : 4); ++a) {
-        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
-        nodes.f[i] -= f.fx[a], nodes.f[i + 1] -= f.fy[a], nodes.f[i + 2] -= f.fz[a];
-      }
-      if (tri) {
-        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + 2]);
-        nodes.f[i] -= f.fx[3], nodes.f[i + 1] -= f.fy[3], nodes.f[i + 2] -= f.fz[3];
-      }
+      scatter(nodes, e, f, false);
     }
   }
 
@@ -223,16 +208,8 @@ class MembraneBlock final : public StructuralBlock {
  private:
   double wave_speed() const { return std::sqrt(law_.wave_modulus() / p_.rho); }
 
-  void gather(const double* x, int e, double* X, double* Y, double* Z) const {
-    for (int a = 0; a < 4; ++a) {
-      const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
-      X[a] = x[i], Y[a] = x[i + 1], Z[a] = x[i + 2];
-    }
-  }
-
   Law law_;
   MembraneParams p_;
-  std::vector<double> t_;
   std::vector<double> sigma_;
   std::vector<typename Law::State> state_;
   std::vector<double> hg_;

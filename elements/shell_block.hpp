@@ -8,24 +8,21 @@
 #include <cmath>
 #include <vector>
 
-#include "elements/shell_bt.hpp"
-#include "elements/structural_block.hpp"
+#include "elements/shell_like_block.hpp"
 
 namespace hbm {
 
 template <class Law>
-class ShellBlock final : public StructuralBlock {
+class ShellBlock final : public ShellLikeBlock {
  public:
   /// `thickness`: per element (from *ELEMENT_SHELL_THICKNESS or the section's T1).
   ShellBlock(Law law, shell::ShellParams p, std::vector<double> thickness)
-      : law_(std::move(law)), p_(p), t_(std::move(thickness)) {
+      : ShellLikeBlock(std::move(thickness)), law_(std::move(law)), p_(p) {
     kind = StructuralKind::shell;
-    npe = 4;
     const std::size_t n = t_.size();
     sigma_.assign(n * shell::kStressComponents * p_.nip, 0.0);
     state_.assign(n * p_.nip, typename Law::State{});
     if (p_.ihq >= 4) hg_.assign(n * shell::kHourglassForces, 0.0);
-    deleted.assign(n, 0);
   }
 
   bool rotational() const override { return true; }
@@ -38,7 +35,6 @@ class ShellBlock final : public StructuralBlock {
     for (int e = 0; e < size(); ++e) {
       double X[4], Y[4], Z[4];
       gather(x0, e, X, Y, Z);
-      const shell::NodalMass m = shell::lumped_mass(X, Y, Z, p_.rho, t_[e]);
       // The mode of uniform nodal rotation against transverse shear has
       // omega^2 = 12 SHRF G / (rho (t^2 + A)) with I = m (t^2 + A)/12 at an interior
       // node; it must not beat the membrane step L_s/c (omega = 2c/L_s), which
@@ -49,11 +45,7 @@ class ShellBlock final : public StructuralBlock {
       const double A = shell_area(X, Y, Z), t = t_[e];
       const double Ls = shell::characteristic_length(X, Y, Z, A);
       const double s = std::max(1.0, 2.0 * 3.0 * p_.shear_factor * (G / E) * (1.0 - nu * nu) * Ls * Ls / (t * t + A));
-      for (int a = 0; a < 4; ++a) {
-        if (a == 3 && conn[4 * e + 3] == conn[4 * e + 2]) continue;  // triangle: slot 4 repeats node 3
-        mass[conn[4 * e + a]] += m.m[a];
-        if (inertia) inertia[conn[4 * e + a]] += s * m.inertia[a];
-      }
+      add_lumped_mass(X, Y, Z, e, p_.rho, mass, inertia, s);
     }
   }
 
@@ -91,17 +83,7 @@ class ShellBlock final : public StructuralBlock {
       out.internal_energy += r.internal_energy;
       out.hourglass_energy += r.hourglass_energy;
       if (r.dt_crit < out.dt_min) out.dt_min = r.dt_crit, out.dt_min_element = e;
-      const bool tri = conn[4 * e + 3] == conn[4 * e + 2];
-      for (int a = 0; a < (tri ? 3 : 4); ++a) {
-        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
-        nodes.f[i] -= f.fx[a], nodes.f[i + 1] -= f.fy[a], nodes.f[i + 2] -= f.fz[a];
-        nodes.m[i] -= f.mx[a], nodes.m[i + 1] -= f.my[a], nodes.m[i + 2] -= f.mz[a];
-      }
-      if (tri) {  // the repeated node's share goes to node 3
-        const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + 2]);
-        nodes.f[i] -= f.fx[3], nodes.f[i + 1] -= f.fy[3], nodes.f[i + 2] -= f.fz[3];
-        nodes.m[i] -= f.mx[3], nodes.m[i + 1] -= f.my[3], nodes.m[i + 2] -= f.mz[3];
-      }
+      scatter(nodes, e, f, true);
     }
   }
 
@@ -131,16 +113,8 @@ class ShellBlock final : public StructuralBlock {
     return shell::corotational_geometry(X, Y, Z, g) ? g.area : 0.0;
   }
 
-  void gather(const double* x, int e, double* X, double* Y, double* Z) const {
-    for (int a = 0; a < 4; ++a) {
-      const std::size_t i = 3 * static_cast<std::size_t>(conn[4 * e + a]);
-      X[a] = x[i], Y[a] = x[i + 1], Z[a] = x[i + 2];
-    }
-  }
-
   Law law_;
   shell::ShellParams p_;
-  std::vector<double> t_;
   std::vector<double> sigma_;
   std::vector<typename Law::State> state_;
   std::vector<double> hg_;
