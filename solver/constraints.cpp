@@ -7,11 +7,23 @@ namespace hbm {
 void Constraints::setup(const Model& model, std::size_t num_nodes) {
   model_ = &model;
   spc_.assign(num_nodes, 0);
-  for (const Spc& s : model.spcs) spc_[s.node] |= s.dofs & (kDofX | kDofY | kDofZ);
+  std::vector<std::uint8_t> rot(num_nodes, 0);
+  for (const Spc& s : model.spcs) {
+    spc_[s.node] |= s.dofs & (kDofX | kDofY | kDofZ);
+    rot[s.node] |= s.dofs & (kDofRx | kDofRy | kDofRz);
+  }
+  for (std::size_t i = 0; i < num_nodes; ++i)
+    if (rot[i]) rot_spc_.emplace_back(static_cast<int>(i), rot[i]);
   for (std::size_t i = 0; i < num_nodes; ++i)
     if (spc_[i]) spc_nodes_.push_back(static_cast<int>(i));
   held_ = spc_;
   motion_ = model.prescribed;
+}
+
+void Constraints::hold_rotations(double* w) const {
+  for (const auto& [node, bits] : rot_spc_)
+    for (int k = 0; k < 3; ++k)
+      if (bits & (kDofRx << k)) w[3 * static_cast<std::size_t>(node) + k] = 0.0;
 }
 
 double Constraints::apply(double t_n, double dt_center, double dt_prev, double dt_next, const double* x0,

@@ -4,6 +4,7 @@
 // displacement curves with birth and death).
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "solver/model.hpp"
@@ -21,6 +22,9 @@ class Constraints {
   double apply(double t_n, double dt_center, double dt_prev, double dt_next, const double* x0, const double* mass,
                const double* accel, double* x, double* v);
 
+  /// Holds the angular velocities (3 per node) of rotational SPC DOFs at zero.
+  void hold_rotations(double* w) const;
+
   /// DOFs (bit i = direction i) held by a constraint at time t, per node (for output).
   std::uint8_t held(std::size_t node) const { return held_[node]; }
   bool empty() const { return spc_nodes_.empty() && motion_.empty(); }
@@ -29,6 +33,7 @@ class Constraints {
   std::vector<std::uint8_t> spc_;   ///< DofBits per node (translations)
   std::vector<int> spc_nodes_;      ///< nodes with any translational SPC
   std::vector<double> spc_x_;       ///< x^n of spc_nodes_ (3 each), from x0 at the first apply
+  std::vector<std::pair<int, std::uint8_t>> rot_spc_;  ///< nodes with rotational SPC, kDofRx.. bits
   std::vector<std::uint8_t> held_;  ///< spc_ | active prescribed DOFs
   std::vector<PrescribedMotion> motion_;
   const Model* model_ = nullptr;

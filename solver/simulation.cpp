@@ -47,30 +47,30 @@ Simulation::Simulation(const Model& model) : model_(model) {
   build_blocks();
   compute_masses();
   apply_mass_scaling();
-  structural_steps();
   constraints_.setup(model, n);
+  structural_steps();
+  // Masses that body loads act on: every node's mass for a load on all parts,
+  // else the element masses (with mass scaling) of the listed parts.
   loads_.setup(model, [this](const std::vector<int>& parts) {
-    NodeMasses out;
-    std::vector<double> m(num_nodes(), 0.0);
-    for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
-      const auto& b = blocks_[bi];
-      if (!parts.empty() && std::find(parts.begin(), parts.end(), b->part_index) == parts.end()) continue;
-      const std::vector<double>& vol = volumes_[bi];
-      const int nn = b->nodes_per_elem();
-      for (int e = 0; e < b->size(); ++e) {
-        const double me = b->density() * vol[e] * (b->mass_scale.empty() ? 1.0 : b->mass_scale[e]) / nn;
-        for (int a = 0; a < nn; ++a) m[b->conn[e * nn + a]] += me;
+    std::vector<double> own;
+    if (!parts.empty()) {
+      own.assign(num_nodes(), 0.0);
+      auto listed = [&](int part) { return std::find(parts.begin(), parts.end(), part) != parts.end(); };
+      for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+        const auto& b = blocks_[bi];
+        if (!listed(b->part_index)) continue;
+        const std::vector<double>& vol = volumes_[bi];
+        const int nn = b->nodes_per_elem();
+        for (int e = 0; e < b->size(); ++e) {
+          const double me = b->density() * vol[e] * (b->mass_scale.empty() ? 1.0 : b->mass_scale[e]) / nn;
+          for (int a = 0; a < nn; ++a) own[b->conn[e * nn + a]] += me;
+        }
       }
+      for (const auto& b : structural_)
+        if (listed(b->part_index)) b->add_mass(x0_.data(), own.data(), nullptr);
     }
-    // Trusses (their own lumped mass) and, for loads on every part, nodal masses.
-    for (const auto& b : structural_) {
-      if (!parts.empty() && std::find(parts.begin(), parts.end(), b->part_index) == parts.end()) continue;
-      b->add_mass(x0_.data(), m.data(), nullptr);
-    }
-    if (parts.empty()) {
-      for (const NodalMass& nm : model_.nodal_masses) m[nm.node] += nm.mass;
-      for (const NodalInertia& ni : model_.nodal_inertias) m[ni.node] += ni.mass;
-    }
+    const std::vector<double>& m = parts.empty() ? mass_ : own;
+    NodeMasses out;
     for (std::size_t i = 0; i < m.size(); ++i)
       if (m[i] > 0.0) out.emplace_back(static_cast<int>(i), m[i]);
     return out;
@@ -118,10 +118,6 @@ void Simulation::build_blocks() {
     w_.assign(3 * num_nodes(), 0.0);
     mom_.assign(3 * num_nodes(), 0.0);
     inertia_.assign(num_nodes(), 0.0);
-    std::map<int, std::uint8_t> held;
-    for (const Spc& sp : model_.spcs)
-      if (sp.dofs & (kDofRx | kDofRy | kDofRz)) held[sp.node] |= sp.dofs & (kDofRx | kDofRy | kDofRz);
-    rot_spc_.assign(held.begin(), held.end());
   }
 }
 
@@ -129,13 +125,12 @@ void Simulation::build_blocks() {
 // nodal masses (springs); a spring or damper on a node without mass cannot move.
 void Simulation::structural_steps() {
   structural_steps_.resize(structural_.size());
-  std::vector<std::uint8_t> fixed(num_nodes(), 0);  // all translations held by SPC
-  for (const Spc& sp : model_.spcs) fixed[sp.node] |= sp.dofs & (kDofX | kDofY | kDofZ);
   for (std::size_t bi = 0; bi < structural_.size(); ++bi) {
     const auto& b = structural_[bi];
     for (int e = 0; e < b->size(); ++e)
       for (int a = 0; a < b->npe; ++a)
-        if (!(mass_[b->conn[e * b->npe + a]] > 0.0) && fixed[b->conn[e * b->npe + a]] != (kDofX | kDofY | kDofZ)) {
+        if (!(mass_[b->conn[e * b->npe + a]] > 0.0) &&
+            constraints_.held(b->conn[e * b->npe + a]) != (kDofX | kDofY | kDofZ)) {  // all translations held
           const int node = b->conn[e * b->npe + a];
           const ElementRef r = element_ref(model_, *b, e);
           throw SetupError(fmt::format(
@@ -342,9 +337,7 @@ void Simulation::step() {
       if (!(I > 0.0)) continue;
       for (int k = 0; k < 3; ++k) w_[3 * i + k] += dtc * mom_[3 * i + k] / I;
     }
-  for (const auto& [node, bits] : rot_spc_)
-    for (int k = 0; k < 3; ++k)
-      if (bits & (kDofRx << k)) w_[3 * static_cast<std::size_t>(node) + k] = 0.0;
+  if (!w_.empty()) constraints_.hold_rotations(w_.data());
   energies_.external_work += std::accumulate(work_slot_.begin(), work_slot_.end(), 0.0);
   energies_.damping += std::accumulate(damp_slot_.begin(), damp_slot_.end(), 0.0);
   energies_.external_work +=

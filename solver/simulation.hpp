@@ -128,7 +128,6 @@ class Simulation {
   std::vector<double> damping_coef_;  ///< 3 per node (d * scale), empty without damping
   std::vector<double> w_, inertia_;   ///< angular velocity (3 per node) and rotational inertia; empty without rotations
   AlignedVector<double> mom_;         ///< moment accumulator (3 per node), like f_
-  std::vector<std::pair<int, std::uint8_t>> rot_spc_;  ///< nodes with rotational SPC (kDofRx.. bits)
   Constraints constraints_;
   ExternalLoads loads_;
 
