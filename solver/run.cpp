@@ -10,6 +10,7 @@
 #include "hbm/version.hpp"
 #include "solver/output_schedule.hpp"
 #include "solver/simulation.hpp"
+#include "solver/structural_factory.hpp"
 
 namespace hbm {
 
@@ -46,8 +47,8 @@ ResultMesh make_result_mesh(const Simulation& sim) {
     rb.name = fmt::format("part{}_{}", part.id,
                           discrete ? "discrete" : b->kind == StructuralKind::membrane ? "membrane" : shell ? "shell" : "truss");
     rb.nodes_per_element = shell ? 4 : 2;
-    for (int e : b->element_index) {
-      rb.element_ids.push_back(discrete ? m.discretes.id[e] : shell ? m.shells.id[e] : m.beams.id[e]);
+    for (int e = 0; e < b->size(); ++e) {
+      rb.element_ids.push_back(element_ref(m, *b, e).id);
       rb.part_ids.push_back(part.id);
     }
     rb.connectivity.assign(b->conn.begin(), b->conn.end());

@@ -20,21 +20,6 @@ constexpr std::size_t kNodeBlock = 1024;  // nodes per deterministic reduction s
 constexpr long kParallelElements = 2048;
 constexpr std::size_t kParallelNodes = 4 * kNodeBlock;
 
-/// Keyword, deck id and card of block-local element e of a structural block.
-struct ElementRef {
-  const char* keyword;
-  int id;
-  SourceLoc loc;
-};
-ElementRef element_ref(const Model& m, const StructuralBlock& b, int e) {
-  const int i = b.element_index[e];
-  switch (b.kind) {
-    case StructuralKind::discrete: return {"*ELEMENT_DISCRETE", m.discretes.id[i], m.discretes.loc[i]};
-    case StructuralKind::shell:
-    case StructuralKind::membrane: return {"*ELEMENT_SHELL", m.shells.id[i], m.shells.loc[i]};
-    default: return {"*ELEMENT_BEAM", m.beams.id[i], m.beams.loc[i]};
-  }
-}
 }
 
 Simulation::Simulation(const Model& model) : model_(model) {

@@ -180,6 +180,16 @@ std::unique_ptr<StructuralBlock> make_shell(const Model& m, const Part& part, co
 
 }  // namespace
 
+ElementRef element_ref(const Model& m, const StructuralBlock& b, int e) {
+  const int i = b.element_index[e];
+  switch (b.kind) {
+    case StructuralKind::discrete: return {"*ELEMENT_DISCRETE", m.discretes.id[i], m.discretes.loc[i]};
+    case StructuralKind::shell:
+    case StructuralKind::membrane: return {"*ELEMENT_SHELL", m.shells.id[i], m.shells.loc[i]};
+    default: return {"*ELEMENT_BEAM", m.beams.id[i], m.beams.loc[i]};
+  }
+}
+
 std::vector<std::unique_ptr<StructuralBlock>> build_structural_blocks(const Model& m, std::vector<std::string>& notes) {
   (void)notes;
   std::vector<std::unique_ptr<StructuralBlock>> blocks;

@@ -11,6 +11,14 @@
 
 namespace hbm {
 
+/// Keyword, deck id and card of block-local element e of a structural block.
+struct ElementRef {
+  const char* keyword;
+  int id;
+  SourceLoc loc;
+};
+ElementRef element_ref(const Model& m, const StructuralBlock& b, int e);
+
 /// Throws SetupError naming keyword, id, file:line and field for what cannot
 /// be honoured (unsupported formulation, option or material on an element kind).
 std::vector<std::unique_ptr<StructuralBlock>> build_structural_blocks(const Model& model, std::vector<std::string>& notes);
