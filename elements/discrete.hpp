@@ -47,7 +47,7 @@ class DiscreteBlock final : public StructuralBlock {
     dt_ = dt;
   }
 
-  void compute(int begin, int end, const StepContext& ctx, const NodeArrays& nodes, ChunkResult& out) override {
+  void compute(int begin, int end, const StepContext&, const NodeArrays& nodes, ChunkResult& out) override {
     for (int e = begin; e < end; ++e) {
       if (deleted[e]) continue;
       const std::int32_t n1 = conn[2 * e], n2 = conn[2 * e + 1];
@@ -81,7 +81,6 @@ class DiscreteBlock final : public StructuralBlock {
         for (int k = 0; k < 3; ++k) f2[k] -= F * n[k];
       }
       if (dt_[e] < out.dt_min) out.dt_min = dt_[e], out.dt_min_element = e;
-      (void)ctx;
     }
   }
 

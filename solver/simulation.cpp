@@ -19,8 +19,7 @@ constexpr std::size_t kNodeBlock = 1024;  // nodes per deterministic reduction s
 // barriers would cost more than they save; results do not depend on it.
 constexpr long kParallelElements = 2048;
 constexpr std::size_t kParallelNodes = 4 * kNodeBlock;
-
-}
+}  // namespace
 
 Simulation::Simulation(const Model& model) : model_(model) {
   const std::size_t n = model.num_nodes();

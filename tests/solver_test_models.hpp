@@ -87,6 +87,47 @@ inline void fix(Model& m, const std::vector<int>& nodes, std::uint8_t dofs) {
   for (int n : nodes) m.spcs.push_back({n, dofs, {0, 6}});
 }
 
+/// A flat nx x ny grid of shells (lx x ly in the x-y plane, thickness t) in
+/// one part with the given *SECTION_SHELL ELFORM and NIP and material.
+inline Model shell_grid(int nx, int ny, double lx, double ly, double t, int elform, int nip, MaterialParams mat,
+                        const char* keyword) {
+  Model m;
+  m.files = {"<test>"};
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      m.node_ids.push_back(static_cast<int>(m.node_ids.size()) + 1);
+      m.coordinates.insert(m.coordinates.end(), {lx * i / nx, ly * j / ny, 0.0});
+      m.node_loc.push_back({});
+    }
+  Material mt;
+  mt.id = 1;
+  mt.keyword = keyword;
+  mt.params = std::move(mat);
+  m.materials.push_back(mt);
+  SectionShell sec;
+  sec.elform = elform;
+  sec.nip = nip;
+  sec.shrf = 5.0 / 6.0;
+  sec.t = {t, t, t, t};
+  m.shell_sections.push_back(sec);
+  Part p;
+  p.id = 1;
+  p.section_kind = SectionKind::shell;
+  p.section_index = 0;
+  p.material_index = 0;
+  m.parts.push_back(p);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i;
+      m.shells.id.push_back(static_cast<int>(m.shells.id.size()) + 1);
+      m.shells.part_index.push_back(0);
+      m.shells.nodes.push_back({a, a + 1, a + nx + 2, a + nx + 1});
+      m.shells.thickness.push_back({0, 0, 0, 0});
+      m.shells.loc.push_back({});
+    }
+  return m;
+}
+
 inline MatElasticParams elastic(double rho, double E, double nu) {
   MatElasticParams p;
   p.rho = rho;

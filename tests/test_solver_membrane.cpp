@@ -141,39 +141,7 @@ TEST(Membrane, FabricCompressionElimination) {
 // edge held in x, y = 0 edge held in y: a quarter of a plate in tension), z
 // held everywhere (a flat membrane has no out-of-plane stiffness).
 Model square(int n, double L, double t, MaterialParams mat, const char* keyword) {
-  Model m;
-  m.files = {"<test>"};
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      m.node_ids.push_back(static_cast<int>(m.node_ids.size()) + 1);
-      m.coordinates.insert(m.coordinates.end(), {L * i / n, L * j / n, 0.0});
-      m.node_loc.push_back({});
-    }
-  Material mt;
-  mt.id = 1;
-  mt.keyword = keyword;
-  mt.params = mat;
-  m.materials.push_back(mt);
-  SectionShell sec;
-  sec.elform = 5;
-  sec.nip = 1;
-  sec.t = {t, t, t, t};
-  m.shell_sections.push_back(sec);
-  Part p;
-  p.id = 1;
-  p.section_kind = SectionKind::shell;
-  p.section_index = 0;
-  p.material_index = 0;
-  m.parts.push_back(p);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i;
-      m.shells.id.push_back(static_cast<int>(m.shells.id.size()) + 1);
-      m.shells.part_index.push_back(0);
-      m.shells.nodes.push_back({a, a + 1, a + n + 2, a + n + 1});
-      m.shells.thickness.push_back({0, 0, 0, 0});
-      m.shells.loc.push_back({});
-    }
+  Model m = test::shell_grid(n, n, L, L, t, 5, 1, std::move(mat), keyword);
   test::fix(m, test::nodes_where(m, [](double x, double, double) { return x == 0.0; }), kDofX);
   test::fix(m, test::nodes_where(m, [](double, double y, double) { return y == 0.0; }), kDofY);
   test::fix(m, test::nodes_where(m, [](double, double, double) { return true; }), kDofZ);

@@ -14,40 +14,9 @@ namespace {
 
 // A flat strip of nx x ny BT shells in the x-y plane, clamped at x = 0.
 Model strip(int nx, int ny, double L, double b, double t, int ihq) {
-  Model m;
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) {
-      m.node_ids.push_back(static_cast<int>(m.node_ids.size()) + 1);
-      m.coordinates.insert(m.coordinates.end(), {L * i / nx, b * j / ny, 0.0});
-      m.node_loc.push_back({});
-    }
-  Material mat;
-  mat.id = 1;
-  mat.keyword = "*MAT_ELASTIC";
-  mat.params = test::elastic(7.85e-6, 210.0, 0.0);  // nu = 0: the strip bends as an Euler-Bernoulli beam
-  m.materials.push_back(mat);
-  SectionShell sec;
-  sec.elform = 2;
-  sec.nip = 2;
-  sec.shrf = 5.0 / 6.0;
-  sec.t = {t, t, t, t};
-  m.shell_sections.push_back(sec);
-  Part p;
-  p.id = 1;
-  p.section_kind = SectionKind::shell;
-  p.section_index = 0;
-  p.material_index = 0;
-  m.parts.push_back(p);
+  // nu = 0: the strip bends as an Euler-Bernoulli beam.
+  Model m = test::shell_grid(nx, ny, L, b, t, 2, 2, test::elastic(7.85e-6, 210.0, 0.0), "*MAT_ELASTIC");
   m.control.ihq = ihq;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int a = j * (nx + 1) + i;
-      m.shells.id.push_back(static_cast<int>(m.shells.id.size()) + 1);
-      m.shells.part_index.push_back(0);
-      m.shells.nodes.push_back({a, a + 1, a + nx + 2, a + nx + 1});
-      m.shells.thickness.push_back({0, 0, 0, 0});
-      m.shells.loc.push_back({});
-    }
   test::fix(m, test::nodes_where(m, [](double x, double, double) { return x == 0.0; }),
             kDofX | kDofY | kDofZ | kDofRx | kDofRy | kDofRz);
   return m;
