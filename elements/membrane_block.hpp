@@ -188,12 +188,22 @@ class MembraneBlock final : public ShellLikeBlock {
         if (out.inverted_element < 0) out.inverted_element = e;
         return;
       }
-      // In-plane velocities in the frame and the mid-step local coordinates.
-      double vx[4], vy[4], xm[4], ym[4];
+      // Strain rates in the frame of the mid-step configuration x^{n+1/2} = x^{n+1} - dt/2 v (as
+      // shell::bt_step_t): a frame at x^{n+1} would see the stretch of an element that tilts only one
+      // step late and book (dt w)^2 / 2 L^2 too much strain per step (the out-of-plane drum: IE/W 1.46).
+      double XM[4], YM[4], ZM[4];
+      for (int I = 0; I < 4; ++I) XM[I] = X[I] - hdt * VX[I], YM[I] = Y[I] - hdt * VY[I], ZM[I] = Z[I] - hdt * VZ[I];
+      shell::Geometry gm;
+      if (!shell::corotational_geometry(XM, YM, ZM, gm)) {
+        if (out.inverted_element < 0) out.inverted_element = e;
+        return;
+      }
+      double vx[4], vy[4], vxm[4], vym[4];  // in-plane velocities in the frames at x^{n+1} and x^{n+1/2}
       for (int I = 0; I < 4; ++I) {
         vx[I] = g.e1[0] * VX[I] + g.e1[1] * VY[I] + g.e1[2] * VZ[I];
         vy[I] = g.e2[0] * VX[I] + g.e2[1] * VY[I] + g.e2[2] * VZ[I];
-        xm[I] = g.x[I] - hdt * vx[I], ym[I] = g.y[I] - hdt * vy[I];
+        vxm[I] = gm.e1[0] * VX[I] + gm.e1[1] * VY[I] + gm.e1[2] * VZ[I];
+        vym[I] = gm.e2[0] * VX[I] + gm.e2[1] * VY[I] + gm.e2[2] * VZ[I];
       }
       const double t = t_[e];
       double fx[4] = {0, 0, 0, 0}, fy[4] = {0, 0, 0, 0};
@@ -207,29 +217,25 @@ class MembraneBlock final : public ShellLikeBlock {
         } else {
           wa = membrane::gradients(rule_, q, g.x, g.y, b1, b2);
         }
+        double m1[4], m2[4], wm;  // gradients and weighted area at the mid-step
+        if constexpr (NP == 1) {
+          for (int I = 0; I < 4; ++I) m1[I] = gm.b1[I], m2[I] = gm.b2[I];
+          wm = gm.area;
+        } else {
+          wm = membrane::gradients(rule_, q, gm.x, gm.y, m1, m2);
+        }
+        if (!(wm > 0.0)) {
+          bad = true;
+          break;
+        }
+        const double dl[3] = {dot4(m1, vxm), dot4(m2, vym), 0.5 * (dot4(m2, vxm) + dot4(m1, vym))};
         double sl[3];  // force-producing stress in the frame
         if constexpr (Law::total) {
-          const double d[3] = {dot4(b1, vx), dot4(b2, vy), 0.5 * (dot4(b2, vx) + dot4(b1, vy))};
           total_stress(e, q, g.x, g.y, sl, dt);
-          const double pw = 0.5 * ((s[0] + sl[0]) * d[0] + (s[1] + sl[1]) * d[1]) + (s[2] + sl[2]) * d[2];
-          energy += wa * t * dt * pw;
+          const double pw = 0.5 * ((s[0] + sl[0]) * dl[0] + (s[1] + sl[1]) * dl[1]) + (s[2] + sl[2]) * dl[2];
+          energy += wm * t * dt * pw;
           s[0] = sl[0], s[1] = sl[1], s[2] = sl[2];
         } else {
-          double m1[4], m2[4], wm;  // mid-step gradients
-          if constexpr (NP == 1) {
-            const double a2 = (xm[2] - xm[0]) * (ym[3] - ym[1]) + (xm[1] - xm[3]) * (ym[2] - ym[0]);
-            const double ia = 1.0 / a2;
-            m1[0] = (ym[1] - ym[3]) * ia, m1[1] = (ym[2] - ym[0]) * ia, m1[2] = (ym[3] - ym[1]) * ia, m1[3] = (ym[0] - ym[2]) * ia;
-            m2[0] = (xm[3] - xm[1]) * ia, m2[1] = (xm[0] - xm[2]) * ia, m2[2] = (xm[1] - xm[3]) * ia, m2[3] = (xm[2] - xm[0]) * ia;
-            wm = 0.5 * a2;
-          } else {
-            wm = membrane::gradients(rule_, q, xm, ym, m1, m2);
-          }
-          if (!(wm > 0.0)) {
-            bad = true;
-            break;
-          }
-          const double dl[3] = {dot4(m1, vx), dot4(m2, vy), 0.5 * (dot4(m2, vx) + dot4(m1, vy))};
           const double cth = cs_[2 * e], sth = cs_[2 * e + 1];
           double d[3], before[3], after[3];
           membrane::to_material(cth, sth, dl, d);
@@ -320,46 +326,21 @@ class MembraneBlock final : public ShellLikeBlock {
       L X[4], Y[4], Z[4], VX[4], VY[4], VZ[4];
       gather_lanes<4>(nodes.x, conn.data(), idx, X, Y, Z);
       gather_lanes<4>(nodes.v, conn.data(), idx, VX, VY, VZ);
-      // BT frame: e3 normal to the diagonals, e1 along side 1-2 projected, e2 = e3 x e1.
-      const L r31[3] = {X[2] - X[0], Y[2] - Y[0], Z[2] - Z[0]}, r42[3] = {X[3] - X[1], Y[3] - Y[1], Z[3] - Z[1]};
-      const L s3[3] = {r31[1] * r42[2] - r31[2] * r42[1], r31[2] * r42[0] - r31[0] * r42[2],
-                       r31[0] * r42[1] - r31[1] * r42[0]};
-      const L n3 = membrane::msqrt(s3[0] * s3[0] + s3[1] * s3[1] + s3[2] * s3[2]);
-      const L r21[3] = {X[1] - X[0], Y[1] - Y[0], Z[1] - Z[0]};
-      const L l21sq = r21[0] * r21[0] + r21[1] * r21[1] + r21[2] * r21[2];
-      const L i3 = 1.0 / n3;
-      const L e3[3] = {s3[0] * i3, s3[1] * i3, s3[2] * i3};
-      const L a = r21[0] * e3[0] + r21[1] * e3[1] + r21[2] * e3[2];
-      const L s1[3] = {r21[0] - a * e3[0], r21[1] - a * e3[1], r21[2] - a * e3[2]};
-      const L n1sq = s1[0] * s1[0] + s1[1] * s1[1] + s1[2] * s1[2];
-      const L i1 = 1.0 / membrane::msqrt(n1sq);
-      const L e1[3] = {s1[0] * i1, s1[1] * i1, s1[2] * i1};
-      const L e2[3] = {e3[1] * e1[2] - e3[2] * e1[1], e3[2] * e1[0] - e3[0] * e1[2], e3[0] * e1[1] - e3[1] * e1[0]};
-      // Local coordinates about the node average, in-plane velocities, mid-step coordinates.
-      const L cx = 0.25 * (X[0] + X[1] + X[2] + X[3]), cy = 0.25 * (Y[0] + Y[1] + Y[2] + Y[3]);
-      const L cz = 0.25 * (Z[0] + Z[1] + Z[2] + Z[3]);
-      L x[4], y[4], vx[4], vy[4], xm[4], ym[4];
+      // BT frames at x^{n+1} (forces) and at the mid-step x^{n+1/2} (strain rates), as the scalar path.
+      L XM[4], YM[4], ZM[4];
+      for (int I = 0; I < 4; ++I) XM[I] = X[I] - hdt * VX[I], YM[I] = Y[I] - hdt * VY[I], ZM[I] = Z[I] - hdt * VZ[I];
+      shell::GeometryT<L> g, gm;
+      if (!shell::corotational_geometry(X, Y, Z, g) || !shell::corotational_geometry(XM, YM, ZM, gm)) return false;
+      L vx[4], vy[4], vxm[4], vym[4];
       for (int I = 0; I < 4; ++I) {
-        const L d0 = X[I] - cx, d1 = Y[I] - cy, d2 = Z[I] - cz;
-        x[I] = e1[0] * d0 + e1[1] * d1 + e1[2] * d2;
-        y[I] = e2[0] * d0 + e2[1] * d1 + e2[2] * d2;
-        vx[I] = e1[0] * VX[I] + e1[1] * VY[I] + e1[2] * VZ[I];
-        vy[I] = e2[0] * VX[I] + e2[1] * VY[I] + e2[2] * VZ[I];
-        xm[I] = x[I] - hdt * vx[I], ym[I] = y[I] - hdt * vy[I];
+        vx[I] = g.e1[0] * VX[I] + g.e1[1] * VY[I] + g.e1[2] * VZ[I];
+        vy[I] = g.e2[0] * VX[I] + g.e2[1] * VY[I] + g.e2[2] * VZ[I];
+        vxm[I] = gm.e1[0] * VX[I] + gm.e1[1] * VY[I] + gm.e1[2] * VZ[I];
+        vym[I] = gm.e2[0] * VX[I] + gm.e2[1] * VY[I] + gm.e2[2] * VZ[I];
       }
-      const L a2 = (x[2] - x[0]) * (y[3] - y[1]) + (x[1] - x[3]) * (y[2] - y[0]);
-      const L a2m = (xm[2] - xm[0]) * (ym[3] - ym[1]) + (xm[1] - xm[3]) * (ym[2] - ym[0]);
-      for (int l = 0; l < kLanes; ++l)
-        if (!(n3[l] > 0.0) || !(l21sq[l] > 0.0) || !(n1sq[l] > 1e-24 * l21sq[l]) || !(a2[l] > 0.0) || !(a2m[l] > 0.0))
-          return false;
-      // One-point gradients at x^{n+1} (BT eq. 17) and at the mid-step.
-      const L ia = 1.0 / a2, iam = 1.0 / a2m;
-      const L b1[4] = {(y[1] - y[3]) * ia, (y[2] - y[0]) * ia, (y[3] - y[1]) * ia, (y[0] - y[2]) * ia};
-      const L b2[4] = {(x[3] - x[1]) * ia, (x[0] - x[2]) * ia, (x[1] - x[3]) * ia, (x[2] - x[0]) * ia};
-      const L m1[4] = {(ym[1] - ym[3]) * iam, (ym[2] - ym[0]) * iam, (ym[3] - ym[1]) * iam, (ym[0] - ym[2]) * iam};
-      const L m2[4] = {(xm[3] - xm[1]) * iam, (xm[0] - xm[2]) * iam, (xm[1] - xm[3]) * iam, (xm[2] - xm[0]) * iam};
       L dl[3] = {L{}, L{}, L{}};
-      for (int I = 0; I < 4; ++I) dl[0] += m1[I] * vx[I], dl[1] += m2[I] * vy[I], dl[2] += m2[I] * vx[I] + m1[I] * vy[I];
+      for (int I = 0; I < 4; ++I)
+        dl[0] += gm.b1[I] * vxm[I], dl[1] += gm.b2[I] * vym[I], dl[2] += gm.b2[I] * vxm[I] + gm.b1[I] * vym[I];
       dl[2] *= 0.5;
       // Law in the material axes (theta per element).
       L cth, sth, t, sg[3];
@@ -375,17 +356,12 @@ class MembraneBlock final : public ShellLikeBlock {
       law_.template update<L>(deps, sg);
       law_.effective(sg, after);
       const L pw = 0.5 * ((before[0] + after[0]) * d[0] + (before[1] + after[1]) * d[1]) + (before[2] + after[2]) * d[2];
-      const L de = (0.5 * a2m) * t * dt * pw;
+      const L de = gm.area * t * dt * pw;
       membrane::from_material(cth, sth, after, sl);
       // Forces f = A t B^T sigma plus the BT membrane hourglass gamma hq.
-      const L A = 0.5 * a2, k = A * t;
-      const L hx = x[0] - x[1] + x[2] - x[3], hy = y[0] - y[1] + y[2] - y[3];
-      L gm[4], bb = L{}, qx = L{}, qy = L{};
-      for (int I = 0; I < 4; ++I) {
-        gm[I] = shell::kHourglassVector[I] - hx * b1[I] - hy * b2[I];
-        bb += b1[I] * b1[I] + b2[I] * b2[I];
-        qx += gm[I] * vx[I], qy += gm[I] * vy[I];
-      }
+      const L k = g.area * t;
+      L qx = L{}, qy = L{};
+      for (int I = 0; I < 4; ++I) qx += g.gamma[I] * vx[I], qy += g.gamma[I] * vy[I];
       // L_s^2 = (1 + tri)^2 A^2 / max side^2 (the triangle flag from the connectivity).
       L lmax2 = L{};
       for (int I = 0; I < 4; ++I) {
@@ -396,8 +372,8 @@ class MembraneBlock final : public ShellLikeBlock {
       }
       L tri;
       for (int l = 0; l < kLanes; ++l) tri[l] = triangle(e + l) ? 4.0 : 1.0;
-      const L ls2 = tri * A * A / lmax2;
-      const L km = (p_.qm * law_.hourglass_modulus() / 8.0) * t * A * bb;
+      const L ls2 = tri * g.area * g.area / lmax2;
+      const L km = (p_.qm * law_.hourglass_modulus() / 8.0) * t * g.area * g.bb;
       L hq0, hq1, hp;
       if (p_.ihq >= 4) {
         L h0, h1;
@@ -413,17 +389,17 @@ class MembraneBlock final : public ShellLikeBlock {
       }
       L fx[4], fy[4];
       for (int I = 0; I < 4; ++I) {
-        fx[I] = k * (b1[I] * sl[0] + b2[I] * sl[2]) + gm[I] * hq0;
-        fy[I] = k * (b2[I] * sl[1] + b1[I] * sl[2]) + gm[I] * hq1;
+        fx[I] = k * (g.b1[I] * sl[0] + g.b2[I] * sl[2]) + g.gamma[I] * hq0;
+        fy[I] = k * (g.b2[I] * sl[1] + g.b1[I] * sl[2]) + g.gamma[I] * hq1;
       }
       for (int l = 0; l < kLanes; ++l) {
         const std::size_t ke = static_cast<std::size_t>(e + l);
         for (int q = 0; q < 3; ++q) sigma_[3 * ke + q] = sg[q][l];
         for (int I = 0; I < 4; ++I) {
           double* f = nodes.f + 3 * static_cast<std::size_t>(conn[4 * ke + I]);  // a triangle's slot 4 is node 3
-          f[0] -= fx[I][l] * e1[0][l] + fy[I][l] * e2[0][l];
-          f[1] -= fx[I][l] * e1[1][l] + fy[I][l] * e2[1][l];
-          f[2] -= fx[I][l] * e1[2][l] + fy[I][l] * e2[2][l];
+          f[0] -= fx[I][l] * g.e1[0][l] + fy[I][l] * g.e2[0][l];
+          f[1] -= fx[I][l] * g.e1[1][l] + fy[I][l] * g.e2[1][l];
+          f[2] -= fx[I][l] * g.e1[2][l] + fy[I][l] * g.e2[2][l];
         }
         energy += de[l];
         hg_energy += hp[l];

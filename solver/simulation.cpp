@@ -89,8 +89,23 @@ Simulation::Simulation(const Model& model) : model_(model) {
         for (int e = 0; e < b->size(); ++e) shell_del[b->element_index[e]] = &b->deleted[e];
     contacts_.watch_erosion(solid_del, shell_del);
   }
-  // Damping coefficients per node and direction (time-independent part).
+  // Damping coefficients per node and direction; the nodes of each part-wise
+  // entry (solid and structural elements of its parts), sorted, once.
   if (!model.damping.empty()) damping_coef_.assign(3 * n, 0.0);
+  for (const MassDamping& d : model.damping) {
+    std::vector<int> nodes;
+    auto add = [&](const ElementBlock& b) {
+      if (std::find(d.parts.begin(), d.parts.end(), b.part_index) != d.parts.end())
+        nodes.insert(nodes.end(), b.conn.begin(), b.conn.end());
+    };
+    if (!d.parts.empty()) {
+      for (const auto& b : blocks_) add(*b);
+      for (const auto& b : structural_) add(*b);
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    }
+    damping_nodes_.push_back(std::move(nodes));
+  }
   apply_initial_velocities();
 
   std::vector<ElementBlock*> raw;
@@ -363,17 +378,15 @@ void Simulation::step() {
   const bool damped = !damping_coef_.empty();
   if (damped) {
     std::fill(damping_coef_.begin(), damping_coef_.end(), 0.0);
-    for (const MassDamping& d : model_.damping) {
+    for (std::size_t q = 0; q < model_.damping.size(); ++q) {
+      const MassDamping& d = model_.damping[q];
       const double coef = d.curve_index >= 0 ? d.value * model_.curves[d.curve_index](time_) : d.value;
       if (d.parts.empty()) {
         for (std::size_t i = 0; i < n; ++i)
           for (int k = 0; k < 3; ++k) damping_coef_[3 * i + k] += coef * d.scale[k];
       } else {
-        for (const auto& b : blocks_) {
-          if (std::find(d.parts.begin(), d.parts.end(), b->part_index) == d.parts.end()) continue;
-          for (const int node : b->conn)
-            for (int k = 0; k < 3; ++k) damping_coef_[3 * node + k] = std::max(damping_coef_[3 * node + k], coef * d.scale[k]);
-        }
+        for (const int node : damping_nodes_[q])
+          for (int k = 0; k < 3; ++k) damping_coef_[3 * node + k] = std::max(damping_coef_[3 * node + k], coef * d.scale[k]);
       }
     }
   }

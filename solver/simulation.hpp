@@ -157,6 +157,7 @@ class Simulation {
   std::vector<std::vector<double>> volumes_;  ///< initial element volumes per block
   std::vector<double> accel_, work_slot_, damp_slot_;  ///< scratch of step()
   std::vector<double> damping_coef_;  ///< 3 per node (d * scale), empty without damping
+  std::vector<std::vector<int>> damping_nodes_;  ///< per model damping entry: its parts' nodes (empty: all nodes)
   std::vector<double> w_, inertia_;   ///< angular velocity (3 per node) and rotational inertia; empty without rotations
   AlignedVector<double> mom_;         ///< moment accumulator (3 per node), like f_
   Constraints constraints_;

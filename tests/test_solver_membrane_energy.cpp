@@ -2,15 +2,17 @@
 // plane: a clamped square membrane (100 mm, 8 x 8 elements, 0.3 mm, E 0.05 GPa)
 // under a centre point load ramped slowly (20 ms against a first period of
 // ~0.5 ms: quasi-static), so kinetic + internal energy must equal the load's
-// work. KNOWN BUG (stop 20, found while the airbag impactor test failed): the
-// internal energy outgrows the work as the elements tilt. Measured energy ratio
-// (KE + IE) / W: ELFORM 9, 10 N at the centre (z 11.5 mm) 1.44; ELFORM 5,
-// z 16.9 mm, 1.10; under pressure (*LOAD_SEGMENT_SET, 10 kPa, z 11.6 mm) 1.40;
-// the error grows with the deflection (z 1.8 mm: 1.009, 3.0 mm: 1.025). Disabled
-// until the membrane's out-of-plane kinematics are fixed; then enable (2 %:
-// the explicit scheme's energy error at this resolution is far smaller).
+// work. This caught a bug (stop 20): strain rates taken in the frame at
+// x^{n+1} booked the stretch of a tilting element one step late, (dt w)^2/2L^2
+// too much strain per step, and the energy ratio grew with the deflection
+// (ELFORM 9, z 11.5 mm: 1.44; ELFORM 5: 1.10). The membranes now take their
+// rates in the mid-step frame, as the BT shell does. The check takes the
+// worst ratio over every cycle after 5 ms (measured 0.9973 ELFORM 9, 1.0009
+// ELFORM 5); 1 %: the drum still rings (no damping) and the ratio reads the
+// half-step kinetic energy, which moves it by a few 0.1 % between cycles.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -44,17 +46,22 @@ double drum_energy_ratio(const char* elform) {
   test::TempDir d;
   const Model m = test::read_text(d, s);
   Simulation sim(m);
-  while (!sim.finished()) sim.step();
-  sim.update_kinetic_energy();
+  double worst = 1.0;  // the ratio farthest from 1 once the load has done work (t > 5 ms)
+  while (!sim.finished()) {
+    sim.step();
+    if (sim.time() < 5.0) continue;
+    sim.update_kinetic_energy();
+    if (std::abs(sim.energies().ratio() - 1.0) > std::abs(worst - 1.0)) worst = sim.energies().ratio();
+  }
   const Energies& en = sim.energies();
-  std::printf("membrane drum ELFORM %s: KE %.5g IE %.5g HG %.5g W %.5g ratio %.5f\n", elform, en.kinetic, en.internal,
-              en.hourglass, en.external_work, en.ratio());
-  return en.ratio();
+  std::printf("membrane drum ELFORM %s: KE %.5g IE %.5g HG %.5g W %.5g ratio %.5f, worst after 5 ms %.5f\n", elform, en.kinetic,
+              en.internal, en.hourglass, en.external_work, en.ratio(), worst);
+  return worst;
 }
 
-TEST(MembraneEnergy, DISABLED_PointLoadedDrumConservesEnergy) {
-  EXPECT_NEAR(drum_energy_ratio("9"), 1.0, 0.02);
-  EXPECT_NEAR(drum_energy_ratio("5"), 1.0, 0.02);
+TEST(MembraneEnergy, PointLoadedDrumConservesEnergy) {
+  EXPECT_NEAR(drum_energy_ratio("9"), 1.0, 0.01);
+  EXPECT_NEAR(drum_energy_ratio("5"), 1.0, 0.01);
 }
 
 }  // namespace
