@@ -50,6 +50,10 @@ class ElementBlock {
   std::vector<int> element_index;  ///< into the Model's element arrays of this kind, per block-local element
   std::vector<std::int32_t> conn;  ///< npe node indices per element
   std::vector<std::uint8_t> deleted;
+  /// Schedule the whole block as one chunk: its connectivity may change at run
+  /// time among its own nodes (belt elements passing a slipring), which the
+  /// chunk colouring, done once, must not see.
+  bool one_chunk = false;
 
   int size() const { return static_cast<int>(element_index.size()); }
   int nodes_per_elem() const { return npe; }

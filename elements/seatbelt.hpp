@@ -62,6 +62,7 @@ class SeatbeltBlock final : public StructuralBlock {
       : load_(std::move(load)), unload_(std::move(unload)), mpul_(mpul), lmin_(lmin) {
     kind = StructuralKind::seatbelt;
     npe = 2;
+    one_chunk = true;  // elements passing a slipring change their nodes (solver/belts.cpp)
     slack_.assign(n, 0.0), l0_.assign(n, 0.0), eps_max_.assign(n, 0.0), shift_.assign(n, 0.0);
     force_.assign(n, 0.0), length_.assign(n, 0.0), inv_meff_.assign(n, 0.0);
     deleted.assign(n, 0);
@@ -90,9 +91,7 @@ class SeatbeltBlock final : public StructuralBlock {
   void initial_steps(const double*, const double* mass, const double*, std::vector<double>& dt) override {
     dt.assign(size(), 1e300);
     for (int e = 0; e < size(); ++e) {
-      const double m1 = mass[conn[2 * e]], m2 = mass[conn[2 * e + 1]];
-      const double m = m1 > 0 && m2 > 0 ? m1 * m2 / (m1 + m2) : std::max(m1, m2);
-      inv_meff_[e] = m > 0.0 ? 1.0 / m : 0.0;
+      set_inv_meff(e, mass);
       dt[e] = step(e);
     }
   }
@@ -132,10 +131,23 @@ class SeatbeltBlock final : public StructuralBlock {
   /// Length at the last element pass.
   double current_length(int e) const { return length_[e]; }
   double lmin() const { return lmin_; }
+  /// Element e now joins nodes n1, n2 at positions x (a belt element passing a
+  /// slipring): its length, and its stable step from the masses of its new nodes.
+  void reconnect(int e, int n1, int n2, const double* x, const double* mass) {
+    conn[2 * e] = n1, conn[2 * e + 1] = n2;
+    length_[e] = length(x, e);
+    set_inv_meff(e, mass);
+  }
   /// The axial stiffness bound dF/deps (largest slope of the curves).
   double max_slope() const { return smax_; }
 
  private:
+  /// 1 / m_eff of element e's two nodes, m_eff = m1 m2 / (m1 + m2) (one massless node: the other's mass).
+  void set_inv_meff(int e, const double* mass) {
+    const double m1 = mass[conn[2 * e]], m2 = mass[conn[2 * e + 1]];
+    const double m = m1 > 0 && m2 > 0 ? m1 * m2 / (m1 + m2) : std::max(m1, m2);
+    inv_meff_[e] = m > 0.0 ? 1.0 / m : 0.0;
+  }
   /// Force on the present branch: loading above the largest strain reached, else the shifted unloading curve.
   double force_of(int e, double eps) const {
     if (eps <= 0.0) return 0.0;

@@ -37,7 +37,8 @@ double distance(const double* x, int a, int b) {
 
 }  // namespace
 
-void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBlock>>& blocks) {
+void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBlock>>& blocks,
+                  const std::vector<const ElementBlock*>& solids, const std::uint8_t* rigid, const double* mass) {
   const ModelBelts& mb = m.belts;
   elements_.assign(mb.elements.size(), {nullptr, -1});
   for (const auto& b : blocks)
@@ -45,12 +46,7 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
       for (int e = 0; e < b->size(); ++e) elements_[b->element_index[e]] = {static_cast<SeatbeltBlock*>(b.get()), e};
   belt_ids_ = mb.elements.id;
   nodes_ = mb.elements.nodes;
-  auto ref = [&](int el, int node) {
-    Ref r;
-    r.block = elements_[el].first, r.local = elements_[el].second;
-    r.ring_end = mb.elements.nodes[el][1] == node ? 1 : 0;
-    return r;
-  };
+  const auto ref = [&](int el, int node) { return ref_of(el, node); };
   for (const BeltSensor& s : mb.sensors) sensors_.push_back({s});
   for (const BeltSlipring& s : mb.sliprings) {
     rings_.push_back({s, ref(s.element1, s.node), ref(s.element2, s.node)});
@@ -69,6 +65,39 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
     pretensioners_.push_back({p, p.curve >= 0 ? m.curves[static_cast<std::size_t>(p.curve)] : Curve{}});
     pretensioner_ids_.push_back(p.id);
   }
+  // Which belt nodes may pass a slipring: a node of two belt elements and nothing else.
+  mass_ = mass;
+  for (std::size_t e = 0; e < nodes_.size(); ++e)
+    for (const int n : nodes_[e]) node_elements_[n].push_back(static_cast<int>(e));
+  const auto pin = [&](int n) {
+    if (node_elements_.count(n)) pinned_[n] = true;
+  };
+  for (const auto& b : blocks)
+    if (b->kind != StructuralKind::seatbelt)
+      for (const int n : b->conn) pin(n);
+  for (const ElementBlock* b : solids)
+    for (const int n : b->conn) pin(n);
+  for (const Spc& c : m.spcs)
+    if (node_elements_.count(c.node)) spc_[c.node] |= c.dofs;
+  for (const PrescribedMotion& c : m.prescribed) pin(c.node);
+  for (const auto& [n, els] : node_elements_)
+    if ((rigid && rigid[n]) || els.size() != 2) pinned_[n] = true;
+  for (const BeltSlipring& r : mb.sliprings) pin(r.node);
+  for (const BeltRetractor& r : mb.retractors) pin(r.node);
+  for (const BeltSensor& d : mb.sensors) pin(d.node), pin(d.node1), pin(d.node2);
+}
+
+Belts::Ref Belts::ref_of(int e, int node) const {
+  Ref r;
+  r.block = elements_[e].first, r.local = elements_[e].second;
+  r.ring_end = nodes_[e][1] == node ? 1 : 0;
+  return r;
+}
+
+int Belts::other_element(int n, int e) const {
+  const auto it = node_elements_.find(n);
+  if (it == node_elements_.end() || it->second.size() != 2) return -1;
+  return it->second[0] == e ? it->second[1] : it->second[0];
 }
 
 double Belts::length(const Ref& r, const double* x) const {
@@ -83,12 +112,12 @@ double Belts::fired_at(const std::vector<int>& sensors) const {
   return t;
 }
 
-void Belts::update(double time, double dt, const double* x, const double* accel) {
+void Belts::update(double time, double dt, double* x, double* v, const double* accel) {
   if (empty()) return;
   update_sensors(time, x, accel);
   update_pretensioners(time);
   for (Retractor& r : retractors_) update_retractor(r, time, dt, x);
-  for (Ring& s : rings_) update_ring(s, time, dt, x);
+  for (Ring& s : rings_) update_ring(s, time, dt, x, v);
 }
 
 void Belts::update_sensors(double time, const double* x, const double* accel) {
@@ -206,7 +235,7 @@ void Belts::update_retractor(Retractor& r, double time, double dt, const double*
   r.force = T(d);
 }
 
-void Belts::update_ring(Ring& s, double time, double dt, const double* x) {
+void Belts::update_ring(Ring& s, double time, double dt, double* x, double* v) {
   const BeltSlipring& d = s.def;
   const double rate = s.rate;  // the slip rate of the last cycle (static-to-dynamic decay)
   s.rate = 0.0;
@@ -219,14 +248,14 @@ void Belts::update_ring(Ring& s, double time, double dt, const double* x) {
   // Wrap angle from the two strands leaving the ring: beta = pi - acos(e1 . e2).
   const int m1 = s.a.block->element_index[e1], m2 = s.b.block->element_index[e2];
   const int ring = d.node, o1 = nodes_[m1][1 - s.a.ring_end], o2 = nodes_[m2][1 - s.b.ring_end];
-  double u[3], v[3];
+  double u[3], w[3];
   for (int k = 0; k < 3; ++k) {
     u[k] = x[3 * static_cast<std::size_t>(o1) + k] - x[3 * static_cast<std::size_t>(ring) + k];
-    v[k] = x[3 * static_cast<std::size_t>(o2) + k] - x[3 * static_cast<std::size_t>(ring) + k];
+    w[k] = x[3 * static_cast<std::size_t>(o2) + k] - x[3 * static_cast<std::size_t>(ring) + k];
   }
-  const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(nu > 0.0) || !(nv > 0.0)) return;
-  const double c = std::clamp((u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (nu * nv), -1.0, 1.0);
+  const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), nw = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  if (!(nu > 0.0) || !(nw > 0.0)) return;
+  const double c = std::clamp((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / (nu * nw), -1.0, 1.0);
   const double beta = std::numbers::pi - std::acos(c);
   // Coulomb (capstan) friction, Euler-Eytelwein: slipping needs T_tight >= exp(mu beta) T_slack.
   const double mu_s = d.fcs > 0.0 ? d.fcs : d.fc;
@@ -234,23 +263,79 @@ void Belts::update_ring(Ring& s, double time, double dt, const double* x) {
   const double Hs = std::exp(mu_s * beta), Hd = std::exp(mu_d * beta);
   const double lmin1 = std::max(b1.lmin(), 1e-6 * l01), lmin2 = std::max(b2.lmin(), 1e-6 * l02);
   double delta = 0.0;  // unstretched length from strand 1 to strand 2
+  int emptied = -1;    // the strand whose ring element reached LMIN
   if (T2 > Hs * T1 && d.direct != 21) {
     const double hi = std::max(l01 - lmin1, 0.0);
     delta = root_down([&](double t) { return b2.trial_force(e2, l2, l02 + t) - Hd * b1.trial_force(e1, l1, l01 - t); }, 0.0, hi);
-    if (delta >= hi && hi > 0.0 && !s.noted) {
-      s.noted = true;
-      notes_.push_back(fmt::format("*ELEMENT_SEATBELT_SLIPRING {}: strand 1 reached its minimum length; elements are not "
-                                   "passed through the ring (docs/theory/seatbelts.md)", d.id));
-    }
+    if (delta >= hi) emptied = 0;
   } else if (T1 > Hs * T2 && d.direct != 12) {
     const double hi = std::max(l02 - lmin2, 0.0);
     delta = -root_down([&](double t) { return b1.trial_force(e1, l1, l01 + t) - Hd * b2.trial_force(e2, l2, l02 - t); }, 0.0, hi);
+    if (-delta >= hi) emptied = 1;
   }
-  if (delta == 0.0) return;
-  b1.set_unstretched(e1, l01 - delta);
-  b2.set_unstretched(e2, l02 + delta);
-  s.slip += delta;
-  s.rate = dt > 0.0 ? delta / dt : 0.0;
+  if (delta != 0.0) {
+    b1.set_unstretched(e1, l01 - delta);
+    b2.set_unstretched(e2, l02 + delta);
+    s.slip += delta;
+    s.rate = dt > 0.0 ? delta / dt : 0.0;
+  }
+  // A strand's ring element at LMIN passes through the ring, so the flow goes on.
+  if (emptied >= 0 && !pass_element(s, emptied, x, v) && !s.noted) {
+    s.noted = true;
+    notes_.push_back(fmt::format("*ELEMENT_SEATBELT_SLIPRING {}: strand {} reached its minimum length and its next node "
+                                 "cannot pass the ring (a belt end, or a node held, on a rigid body, on other elements "
+                                 "or a device): the flow stops there",
+                                 d.id, emptied + 1));
+  }
+}
+
+bool Belts::pass_element(Ring& s, int from, double* x, double* v) {
+  Ref& near = from == 0 ? s.a : s.b;  // the emptied strand's ring element A = (P, R)
+  Ref& far = from == 0 ? s.b : s.a;   // the other strand's ring element B = (R, Q)
+  const int eA = near.block->element_index[near.local], eB = far.block->element_index[far.local];
+  const int R = s.def.node, P = nodes_[eA][1 - near.ring_end], Q = nodes_[eB][1 - far.ring_end];
+  const int eC = other_element(P, eA);  // A's neighbour C = (P', P) on the emptied strand
+  if (pinned_.count(P) || eC < 0 || eC == eB || Q == P) return false;
+  SeatbeltBlock &bA = *elements_[eA].first, &bB = *elements_[eB].first, &bC = *elements_[eC].first;
+  const int kA = elements_[eA].second, kB = elements_[eB].second, kC = elements_[eC].second;
+  const double l0A = bA.unstretched(kA), l0B = bB.unstretched(kB), l0C = bC.unstretched(kC);
+  if (!(l0B - l0A > std::max(bB.lmin(), 1e-6 * l0B))) return false;  // B keeps more than LMIN after giving A its length
+  double* xp = x + 3 * static_cast<std::size_t>(P);
+  double* vp = v + 3 * static_cast<std::size_t>(P);
+  const double* xr = x + 3 * static_cast<std::size_t>(R);
+  const double* xq = x + 3 * static_cast<std::size_t>(Q);
+  double u1[3], u2[3], lA = 0.0, lRQ = 0.0;  // u1: along A into the ring, u2: along B out of it
+  for (int k = 0; k < 3; ++k) u1[k] = xr[k] - xp[k], u2[k] = xq[k] - xr[k], lA += u1[k] * u1[k], lRQ += u2[k] * u2[k];
+  lA = std::sqrt(lA), lRQ = std::sqrt(lRQ);
+  if (!(lA > 0.0) || !(lRQ > lA)) return false;
+  // P moves through the ring onto strand B, A's material at B's strain (so that neither A nor B
+  // changes its tension: l_A = l0_A l_B / l0_B); its speed along the belt into the ring becomes the
+  // same speed out of it (the transverse part is kept).
+  const double la = l0A * lRQ / l0B;
+  const double vin = (vp[0] * u1[0] + vp[1] * u1[1] + vp[2] * u1[2]) / lA;
+  double xn[3], vn[3];
+  for (int k = 0; k < 3; ++k) {
+    u1[k] /= lA, u2[k] /= lRQ;
+    xn[k] = xr[k] + la * u2[k];
+    vn[k] = vp[k] + vin * (u2[k] - u1[k]);
+  }
+  if (const auto it = spc_.find(P); it != spc_.end())  // a held DOF must not move (a planar belt with z held passes)
+    for (int k = 0; k < 3; ++k)
+      if ((it->second >> k & 1u) && (std::abs(xn[k] - xp[k]) > 1e-9 * la || vn[k] != vp[k])) return false;
+  for (int k = 0; k < 3; ++k) xp[k] = xn[k], vp[k] = vn[k];
+  // C = (P', R) takes A's material; A = (R, P) now starts strand B; B = (P, Q) gives A its length.
+  for (int& n : nodes_[eC]) n = n == P ? R : n;
+  for (int& n : nodes_[eB]) n = n == R ? P : n;
+  bC.set_unstretched(kC, l0C + l0A);
+  bB.set_unstretched(kB, l0B - l0A);
+  for (const int e : {eC, eA, eB}) elements_[e].first->reconnect(elements_[e].second, nodes_[e][0], nodes_[e][1], x, mass_);
+  auto& atP = node_elements_[P];
+  auto& atR = node_elements_[R];
+  std::replace(atP.begin(), atP.end(), eC, eB);
+  std::replace(atR.begin(), atR.end(), eB, eC);
+  near = ref_of(eC, R), far = ref_of(eA, R);
+  ++s.passes;
+  return true;
 }
 
 SbtoutSample Belts::sample(double time) const {

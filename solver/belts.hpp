@@ -8,8 +8,10 @@
 // lengths into forces (elements/seatbelt.hpp).
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "elements/seatbelt.hpp"
@@ -20,10 +22,15 @@ namespace hbm {
 
 class Belts {
  public:
-  void setup(const Model& m, const std::vector<std::unique_ptr<StructuralBlock>>& blocks);
+  /// `solids`, `rigid` (a rigid body's nodes, may be null) and the model's SPCs
+  /// and prescribed motions tell which belt nodes are free to pass a slipring;
+  /// `mass` (the final nodal masses) is kept for the passed elements' steps.
+  void setup(const Model& m, const std::vector<std::unique_ptr<StructuralBlock>>& blocks,
+             const std::vector<const ElementBlock*>& solids, const std::uint8_t* rigid, const double* mass);
   bool empty() const { return elements_.empty(); }
-  /// At t^{n+1}: x^{n+1}, a^n (null on the initial pass), the step just taken.
-  void update(double time, double dt, const double* x, const double* accel);
+  /// At t^{n+1}: x^{n+1}, v^{n+1/2} (a node passing a slipring moves to the
+  /// other strand), a^n (null on the initial pass), the step just taken.
+  void update(double time, double dt, double* x, double* v, const double* accel);
 
   /// /sbtout row (post/sbtout.hpp).
   SbtoutSample sample(double time) const;
@@ -37,6 +44,8 @@ class Belts {
   bool retractor_locked(int r) const { return retractors_[r].locked; }
   double retractor_lock_time(int r) const { return retractors_[r].lock_time; }
   double slipring_slip(int s) const { return rings_[s].slip; }
+  /// Elements passed through slipring s so far.
+  int slipring_passes(int s) const { return rings_[s].passes; }
   int pretensioner_state(int p) const { return pretensioners_[p].state; }
   double pretensioner_fire_time(int p) const { return pretensioners_[p].fire_time; }
   bool sensor_fired(int s) const { return sensors_[s].fired; }
@@ -60,6 +69,7 @@ class Belts {
     Ref a, b;
     double slip = 0.0;  ///< unstretched length passed from strand 1 to strand 2
     double rate = 0.0;  ///< slip rate of the last cycle
+    int passes = 0;     ///< elements passed through the ring
     bool noted = false;
   };
   struct Retractor {
@@ -86,7 +96,13 @@ class Belts {
   void update_sensors(double time, const double* x, const double* accel);
   void update_pretensioners(double time);
   void update_retractor(Retractor& r, double time, double dt, const double* x);
-  void update_ring(Ring& s, double time, double dt, const double* x);
+  void update_ring(Ring& s, double time, double dt, double* x, double* v);
+  /// Passes strand `from`'s ring element (at LMIN) through ring s to the other
+  /// strand; false (nothing changed) when its far node cannot move.
+  bool pass_element(Ring& s, int from, double* x, double* v);
+  /// The belt element other than `e` at node n (-1: none or more than one).
+  int other_element(int n, int e) const;
+  Ref ref_of(int e, int node) const;
   double length(const Ref& r, const double* x) const;
   /// Earliest firing time of the listed sensors (1e300: none fired).
   double fired_at(const std::vector<int>& sensors) const;
@@ -97,7 +113,11 @@ class Belts {
   std::vector<Retractor> retractors_;
   std::vector<Pretensioner> pretensioners_;
   std::vector<int> belt_ids_, retractor_ids_, slipring_ids_, pretensioner_ids_;
-  std::vector<std::array<int, 2>> nodes_;  ///< per model belt element
+  std::vector<std::array<int, 2>> nodes_;  ///< per model belt element (updated when elements pass a ring)
+  std::unordered_map<int, std::vector<int>> node_elements_;  ///< belt elements at each belt node
+  std::unordered_map<int, bool> pinned_;  ///< belt nodes that cannot pass a ring (other elements, prescribed, rigid, devices)
+  std::unordered_map<int, std::uint8_t> spc_;  ///< SPC DOF bits of belt nodes (a pass must not move a held DOF)
+  const double* mass_ = nullptr;
   std::vector<std::string> notes_;
 };
 

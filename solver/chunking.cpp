@@ -15,8 +15,10 @@ int default_chunk_size(long num_elements) {
 
 ChunkSchedule make_chunk_schedule(const std::vector<ElementBlock*>& blocks, int num_nodes, int chunk_size) {
   ChunkSchedule s;
-  for (ElementBlock* b : blocks)
-    for (int e = 0; e < b->size(); e += chunk_size) s.chunks.push_back({b, e, std::min(b->size(), e + chunk_size)});
+  for (ElementBlock* b : blocks) {
+    const int size = b->one_chunk ? std::max(b->size(), 1) : chunk_size;
+    for (int e = 0; e < b->size(); e += size) s.chunks.push_back({b, e, std::min(b->size(), e + size)});
+  }
 
   // Greedy colouring with a bit mask of the colours already touching each
   // 64-byte line of the interleaved force array: chunks of one colour then

@@ -476,7 +476,9 @@ void Simulation::setup_devices() {
       if (const int k = m->law().activation_function_curve(); k >= 0) m->bind_activation(functions_.value_slot(k));
   controllers_.setup(model_, rigid_, structural_);  // a driven muscle's activation is its controller's (overrides the above)
   actuators_.setup(model_, rigid_);
-  belts_.setup(model_, structural_);
+  std::vector<const ElementBlock*> solids;
+  for (const auto& b : blocks_) solids.push_back(b.get());
+  belts_.setup(model_, structural_, solids, rigid_.node_mask(), mass_.data());
 }
 
 // At t^{n+1}, before the element pass: x^{n+1}, v^{n+1/2}, a^n; contact and
@@ -486,7 +488,7 @@ void Simulation::update_devices() {
     functions_.update({time_, x_.data(), x0_.data(), v_.data(), accel_.empty() ? nullptr : accel_.data(), &contacts_, &joints_});
   if (!controllers_.empty()) controllers_.update(time_, x_.data());  // the rigid bodies' rotations R^{n+1}
   if (!belts_.empty())  // sliprings, retractors: the belts' unstretched lengths for this element pass
-    belts_.update(time_, dt_next_, x_.data(), accel_.empty() ? nullptr : accel_.data());
+    belts_.update(time_, dt_next_, x_.data(), v_.data(), accel_.empty() ? nullptr : accel_.data());
 }
 
 bool Simulation::finished() const {

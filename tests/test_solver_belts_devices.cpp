@@ -129,6 +129,100 @@ TEST(SeatbeltSlipring, HighFrictionBarelySlides) {
   EXPECT_NEAR(force(sim, r.pulled_el), kS * u / 40.0, 0.01 * kS * u / 40.0);  // 1 %: the ramp's residual ripple
 }
 
+/// Elements passing the ring: the belt of ring_rig's layout at a wrap angle,
+/// strand 1 (n1 elements) no longer anchored but held taut by a force F1 at
+/// its far end, strand 2 (n2 elements) pulled out at v for far longer than one
+/// element: LMIN 0.2 h, so a strand-1 element reaches LMIN after 0.8 h of flow
+/// and passes to strand 2, and so on.
+struct PassRig {
+  Model m;
+  int loaded_el = -1, pulled_el = -1;
+};
+PassRig pass_rig(double wrap, double mu, double v, int n1, int n2, double h, double F1) {
+  PassRig r;
+  Model& m = r.m;
+  m.files = {"<test>"};
+  const int part = test::add_belt_part(m, kMpul, {0.0, 1.0}, {0.0, kS}, {}, {}, 0.2 * h);
+  const int ring = test::add_node(m, 0, 0, 0);
+  test::hold(m, ring);
+  const double phi = std::numbers::pi - wrap, d2[3] = {std::cos(phi), std::sin(phi), 0.0};
+  std::vector<int> s1{ring}, s2{ring};
+  for (int i = 1; i <= n1; ++i) s1.push_back(test::add_node(m, i * h, 0, 0));
+  for (int i = 1; i <= n2; ++i) s2.push_back(test::add_node(m, i * h * d2[0], i * h * d2[1], 0));
+  int ring_el1 = -1, ring_el2 = -1;
+  for (int i = n1; i >= 1; --i) {
+    const int e = test::add_belt(m, part, s1[i], s1[i - 1]);
+    if (i == n1) r.loaded_el = e;
+    if (i == 1) ring_el1 = e;
+  }
+  for (int i = 1; i <= n2; ++i) {
+    const int e = test::add_belt(m, part, s2[i - 1], s2[i]);
+    if (i == 1) ring_el2 = e;
+    if (i == n2) r.pulled_el = e;
+  }
+  for (int i = 1; i <= n1; ++i) m.spcs.push_back({s1[i], kDofZ, {}});
+  for (int i = 1; i < n2; ++i) m.spcs.push_back({s2[i], kDofZ, {}});
+  // F1 along +x on strand 1's end, ramped with the pull over 5 ms.
+  m.nodal_loads.push_back({s1[n1], 1, test::add_curve(m, {0.0, 5.0, 1e6}, {0.0, F1, F1}), 1.0, {}});
+  m.spcs.push_back({s2[n2], kDofZ, {}});
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(d2[k]) < 1e-12) {
+      m.spcs.push_back({s2[n2], static_cast<std::uint8_t>(k == 0 ? kDofX : kDofY), {}});
+      continue;
+    }
+    PrescribedMotion pm;
+    pm.node = s2[n2], pm.dof = k + 1, pm.curve_index = test::add_curve(m, {0.0, 5.0, 1e6}, {0.0, v * d2[k], v * d2[k]});
+    m.prescribed.push_back(pm);
+  }
+  BeltSlipring s;
+  s.id = 1, s.element1 = ring_el1, s.element2 = ring_el2, s.node = ring, s.fc = mu;
+  m.belts.sliprings.push_back(s);
+  return r;
+}
+
+TEST(SeatbeltSlipring, ElementsPassThroughTheRing) {
+  // 75 mm pulled through at 0.5 mm/ms (v / c = 1.6e-4) with 10 mm elements,
+  // 1 kN on strand 1: without element passing the flow would stop after 8 mm,
+  // when strand 1's ring element reaches LMIN.
+  constexpr double mu = 0.3, v = 0.5, h = 10.0, F1 = 1.0, pull = 75.0;
+  for (const double wrap : {std::numbers::pi, 0.5 * std::numbers::pi}) {
+    PassRig r = pass_rig(wrap, mu, v, 12, 4, h, F1);
+    r.m.control.end_time = 2.5 + pull / v;  // the 5 ms ramp loses 2.5 ms of travel
+    Simulation sim(r.m);
+    const auto total_l0 = [&]() {
+      double l = 0.0;
+      for (int e = 0; e < static_cast<int>(r.m.belts.elements.size()); ++e) {
+        const auto [b, k] = belt_element(sim, e);
+        l += b->unstretched(k);
+      }
+      return l;
+    };
+    const double l0_start = total_l0(), H = std::exp(mu * wrap);
+    double worst = 0.0;
+    while (!sim.finished()) {
+      sim.step();
+      if (sim.time() < 15.0) continue;  // past the ramp and its start-up waves
+      worst = std::max(worst, std::abs(force(sim, r.pulled_el) / force(sim, r.loaded_el) / H - 1.0));
+    }
+    const int passes = sim.belts().slipring_passes(0);
+    const double slip = sim.belts().slipring_slip(0);
+    std::printf("[ belts ] passing, wrap %.0f deg: slip %.4g mm, %d elements passed, max |T_out/T_in / exp(mu theta) "
+                "- 1| = %.3g, total l0 %.12g -> %.12g\n",
+                wrap * 180.0 / std::numbers::pi, slip, passes, worst, l0_start, total_l0());
+    // Strand 2 (40 mm of belt at strain eps2 = H F1 / S) takes the pull: slip (unstretched) =
+    // (pull - 40 eps2) / (1 + eps2). 0.2 mm: the ripple of the start-up wave (~1 % of the strain).
+    const double eps2 = H * F1 / kS;
+    EXPECT_NEAR(slip, (pull - 40.0 * eps2) / (1.0 + eps2), 0.2);
+    // Passes: the first after 0.8 h of flow (10 mm down to LMIN 2 mm), then one per h.
+    EXPECT_EQ(passes, 1 + static_cast<int>((slip - 0.8 * h) / h));
+    // 2 % as the capstan test: the ratio holds across the passes (measured 1.2 %: the start-up wave).
+    EXPECT_LT(worst, 0.02);
+    // Passing moves material between strands, it never makes or loses belt (round-off: 1e-12 relative).
+    EXPECT_NEAR(total_l0(), l0_start, 1e-12 * l0_start);
+    EXPECT_TRUE(sim.belts().notes().empty());
+  }
+}
+
 /// A retractor node (held) at the origin, one belt element to node 1, then n
 /// elements along x to the pulled end.
 struct RetractorRig {
