@@ -128,6 +128,7 @@ std::vector<double> cfc_filter(std::span<const double> y, double dt, int cfc, Cf
 std::vector<double> cfc_filter(std::span<const double> t, std::span<const double> y, int cfc,
                                CfcStandard standard) {
   require_same_length(t, y, "time", fmt::format("CFC {} filter input", cfc));
+  checked_cfc_class(cfc);
   if (t.size() == 1) return {y[0]};
   return cfc_filter(y, uniform_step(t, fmt::format("CFC {} filter input", cfc)), cfc, standard);
 }
