@@ -17,10 +17,14 @@ int checked_cfc_class(int cfc) {
 
 int cfc_from_letter(char letter) {
   switch (letter) {  // ISO-MME filter class letters (digest §7.1, pyisomme channel.py)
-    case 'A': return 1000;
-    case 'B': return 600;
-    case 'C': return 180;
-    case 'D': return 60;
+    case 'A':
+      return 1000;
+    case 'B':
+      return 600;
+    case 'C':
+      return 180;
+    case 'D':
+      return 60;
     default:
       throw std::invalid_argument(fmt::format("unknown filter class letter '{}' (known: A B C D)", letter));
   }
@@ -125,8 +129,7 @@ std::vector<double> cfc_filter(std::span<const double> y, double dt, int cfc, Cf
   return {w.begin() + static_cast<std::ptrdiff_t>(pad), w.begin() + static_cast<std::ptrdiff_t>(pad + n)};
 }
 
-std::vector<double> cfc_filter(std::span<const double> t, std::span<const double> y, int cfc,
-                               CfcStandard standard) {
+std::vector<double> cfc_filter(std::span<const double> t, std::span<const double> y, int cfc, CfcStandard standard) {
   require_same_length(t, y, "time", fmt::format("CFC {} filter input", cfc));
   checked_cfc_class(cfc);
   if (t.size() == 1) return {y[0]};
@@ -138,8 +141,8 @@ void require_time_axis(std::span<const double> t, std::string_view what) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!std::isfinite(t[i])) throw std::invalid_argument(fmt::format("{}: time[{}] is not finite", what, i));
     if (i > 0 && !(t[i] > t[i - 1]))
-      throw std::invalid_argument(fmt::format("{}: time is not strictly increasing at sample {} ({} after {})", what,
-                                              i, t[i], t[i - 1]));
+      throw std::invalid_argument(
+          fmt::format("{}: time is not strictly increasing at sample {} ({} after {})", what, i, t[i], t[i - 1]));
   }
 }
 

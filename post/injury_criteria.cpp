@@ -36,7 +36,7 @@ HicResult hic(std::span<const double> t, std::span<const double> a_g, double max
     for (std::size_t j = i + 1; j < n && t[j] - t[i] <= w; ++j) {
       const double d = t[j] - t[i];
       const double mean = (c[j] - c[i]) / d;
-      if (mean <= 0) continue;                         // (mean)^2.5 is defined for a positive mean only
+      if (mean <= 0) continue;                             // (mean)^2.5 is defined for a positive mean only
       const double v = d * mean * mean * std::sqrt(mean);  // d · mean^2.5
       if (v > best.value) best = {v, t[i], t[j]};
     }
@@ -53,8 +53,8 @@ void require_clip_input(std::span<const double> t, std::span<const double> a, do
   require_time_axis(t, what);
   if (!(duration > 0)) throw std::invalid_argument(fmt::format("{}: duration {} s must be positive", what, duration));
   if (t.back() - t.front() < duration)
-    throw std::invalid_argument(fmt::format("{}: the record ({} s) is shorter than the duration {} s", what,
-                                            t.back() - t.front(), duration));
+    throw std::invalid_argument(
+        fmt::format("{}: the record ({} s) is shorter than the duration {} s", what, t.back() - t.front(), duration));
 }
 
 // Part of segment k (linear between samples) where a >= level: [s, e], empty when s > e.
@@ -127,12 +127,14 @@ ClipResult clip_search(std::span<const double> t, std::span<const double> a, dou
 
 ClipResult clip_cumulative(std::span<const double> t, std::span<const double> a, double duration) {
   require_clip_input(t, a, duration, "3 ms clip (cumulative)");
-  return clip_search(t, a, duration, [](const Above& ab) { return ab.total; }, false);
+  const auto total_time = [](const Above& ab) { return ab.total; };
+  return clip_search(t, a, duration, total_time, false);
 }
 
 ClipResult clip_single(std::span<const double> t, std::span<const double> a, double duration) {
   require_clip_input(t, a, duration, "3 ms clip (single)");
-  return clip_search(t, a, duration, [](const Above& ab) { return ab.longest; }, true);
+  const auto longest_interval = [](const Above& ab) { return ab.longest; };
+  return clip_search(t, a, duration, longest_interval, true);
 }
 
 // ---- BrIC (§7.2) ------------------------------------------------------------------
@@ -160,10 +162,10 @@ NijIntercepts nij_intercepts(std::string_view dummy) {
       {"hybrid3_50m", {6806, 6160, 310, 135}},  // [V pyisomme]
       {"hybrid3_5f", {4287, 3880, 155, 67}},    // in position [V]
       {"hybrid3_5f_oop", {3880, 3880, 155, 61}},
-      {"thor", {4200, 6400, 88.1, 117}},        // as coded in pyisomme [V code; M origin]
-      {"hybrid3_6yo", {2800, 2800, 93, 37}},    // OOP [M FMVSS 208]
-      {"hybrid3_3yo", {2120, 2120, 68, 27}},    // OOP [M FMVSS 208]
-      {"crabi_12m", {1460, 1460, 43, 17}},      // OOP [M FMVSS 208]
+      {"thor", {4200, 6400, 88.1, 117}},      // as coded in pyisomme [V code; M origin]
+      {"hybrid3_6yo", {2800, 2800, 93, 37}},  // OOP [M FMVSS 208]
+      {"hybrid3_3yo", {2120, 2120, 68, 27}},  // OOP [M FMVSS 208]
+      {"crabi_12m", {1460, 1460, 43, 17}},    // OOP [M FMVSS 208]
   };
   if (auto it = table.find(dummy); it != table.end()) return it->second;
   std::string known;
@@ -177,9 +179,9 @@ NijResult nij(std::span<const double> t, std::span<const double> fx, std::span<c
   require_same_length(t, my, "time", "Nij My");
   if (fx.empty()) {
     if (condyle_offset != 0)
-      throw std::invalid_argument(fmt::format(
-          "Nij: Fx is needed for the occipital condyle correction (offset {} m); pass offset 0 to skip it",
-          condyle_offset));
+      throw std::invalid_argument(
+          fmt::format("Nij: Fx is needed for the occipital condyle correction (offset {} m); pass offset 0 to skip it",
+                      condyle_offset));
   } else {
     require_same_length(t, fx, "time", "Nij Fx");
   }
@@ -245,8 +247,8 @@ double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] *
 Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 void require_pair(std::span<const Vec3> a, std::span<const Vec3> b) {
   if (a.size() != b.size())
-    throw std::invalid_argument(
-        fmt::format("chest deflection: mismatched lengths: point a has {} samples, point b has {}", a.size(), b.size()));
+    throw std::invalid_argument(fmt::format(
+        "chest deflection: mismatched lengths: point a has {} samples, point b has {}", a.size(), b.size()));
   if (a.empty()) throw std::invalid_argument("chest deflection: empty history");
 }
 }  // namespace

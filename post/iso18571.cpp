@@ -21,7 +21,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 void check_params(const Iso18571Params& p) {
   if (!(p.a0 >= 0 && p.b0 > p.a0))
     throw std::invalid_argument(fmt::format("ISO 18571: corridor widths need 0 <= a0 < b0 (a0 {}, b0 {})", p.a0, p.b0));
-  if (!(p.eps_p > 0 && p.eps_p < 1)) throw std::invalid_argument(fmt::format("ISO 18571: eps_p {} not in (0, 1)", p.eps_p));
+  if (!(p.eps_p > 0 && p.eps_p < 1))
+    throw std::invalid_argument(fmt::format("ISO 18571: eps_p {} not in (0, 1)", p.eps_p));
   if (!(p.eps_m > 0)) throw std::invalid_argument(fmt::format("ISO 18571: eps_m {} must be positive", p.eps_m));
   if (!(p.eps_s > 0)) throw std::invalid_argument(fmt::format("ISO 18571: eps_s {} must be positive", p.eps_s));
   if (!(p.dtw_band > 0 && p.dtw_band <= 1))
@@ -77,8 +78,9 @@ double pearson(std::span<const double> x, std::span<const double> y) {
 // Memory: one direction byte per band cell plus two rows of costs.
 double dtw_magnitude_error(std::span<const double> c, std::span<const double> t, double band) {
   const std::size_t n = c.size();
-  const std::size_t r = std::min(n, std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(band * static_cast<double>(n)))));
-  const std::size_t w = 2 * r - 1;  // band cell k <-> column j = i + k - (r - 1)
+  const std::size_t r =
+      std::min(n, std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(band * static_cast<double>(n)))));
+  const std::size_t w = 2 * r - 1;          // band cell k <-> column j = i + k - (r - 1)
   std::vector<std::uint8_t> dir(n * w, 0);  // 0 vertical (i-1, j), 1 horizontal (i, j-1), 2 diagonal
   std::vector<double> prev(w, kInf), cur(w, kInf);
   for (std::size_t i = 0; i < n; ++i) {
@@ -94,7 +96,7 @@ double dtw_magnitude_error(std::span<const double> c, std::span<const double> t,
       const double v = i > 0 && k + 1 < w ? prev[k + 1] : kInf;  // (i-1, j)
       const double h = j > 0 && k > 0 ? cur[k - 1] : kInf;       // (i, j-1)
       const double d = i > 0 && j > 0 ? prev[k] : kInf;          // (i-1, j-1)
-      std::uint8_t best = i > 0 ? 0 : 1;  // candidates exist only inside the matrix
+      std::uint8_t best = i > 0 ? 0 : 1;                         // candidates exist only inside the matrix
       double m = i > 0 ? v : h;
       if (j > 0 && h < m) {
         m = h;
@@ -116,9 +118,16 @@ double dtw_magnitude_error(std::span<const double> c, std::span<const double> t,
     den += std::abs(t[j]);
     if (i == 0 && j == 0) break;
     switch (dir[i * w + (j + r - 1 - i)]) {
-      case 0: --i; break;
-      case 1: --j; break;
-      default: --i; --j; break;
+      case 0:
+        --i;
+        break;
+      case 1:
+        --j;
+        break;
+      default:
+        --i;
+        --j;
+        break;
     }
   }
   if (den == 0) return num == 0 ? 0.0 : kInf;
@@ -161,12 +170,10 @@ double interp_at(std::span<const double> t, std::span<const double> y, double x)
 
 }  // namespace
 
-Iso18571Result iso18571_rate(std::span<const double> T, std::span<const double> C, double dt,
-                             const Iso18571Params& p) {
+Iso18571Result iso18571_rate(std::span<const double> T, std::span<const double> C, double dt, const Iso18571Params& p) {
   require_same_length(T, C, "ISO 18571 reference", "comparison");
   check_params(p);
-  if (T.size() < 20)
-    throw std::invalid_argument(fmt::format("ISO 18571: {} samples (need at least 20)", T.size()));
+  if (T.size() < 20) throw std::invalid_argument(fmt::format("ISO 18571: {} samples (need at least 20)", T.size()));
   if (!(dt > 0)) throw std::invalid_argument(fmt::format("ISO 18571: time step {} s must be positive", dt));
   const std::size_t n = T.size();
   Iso18571Result r;
@@ -265,8 +272,8 @@ double corridor_fraction(std::span<const double> t, std::span<const double> y, s
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= lo && t[i] <= hi) idx.push_back(i);
   if (idx.empty())
-    throw std::invalid_argument(
-        fmt::format("corridor check: the curve has no sample in the time range both bounds cover ([{}, {}] s)", lo, hi));
+    throw std::invalid_argument(fmt::format(
+        "corridor check: the curve has no sample in the time range both bounds cover ([{}, {}] s)", lo, hi));
   double inside = 0, total = 0;
   for (std::size_t q = 0; q < idx.size(); ++q) {
     const std::size_t i = idx[q];

@@ -12,26 +12,26 @@ namespace hbm {
 
 /// Parameters (§8.1 defaults).
 struct Iso18571Params {
-  double a0 = 0.05;        ///< inner corridor half-width / max|T|
-  double b0 = 0.50;        ///< outer corridor half-width / max|T|
-  double kz = 2;           ///< corridor exponent
-  double eps_p = 0.2;      ///< largest shift as a fraction of N (1 - init_min)
-  double kp = 1;           ///< phase exponent
-  double eps_m = 0.5;      ///< magnitude error giving score 0
-  double km = 1;           ///< magnitude exponent
-  double eps_s = 2.0;      ///< slope error giving score 0
+  double a0 = 0.05;                               ///< inner corridor half-width / max|T|
+  double b0 = 0.50;                               ///< outer corridor half-width / max|T|
+  double kz = 2;                                  ///< corridor exponent
+  double eps_p = 0.2;                             ///< largest shift as a fraction of N (1 - init_min)
+  double kp = 1;                                  ///< phase exponent
+  double eps_m = 0.5;                             ///< magnitude error giving score 0
+  double km = 1;                                  ///< magnitude exponent
+  double eps_s = 2.0;                             ///< slope error giving score 0
   double wz = 0.4, wp = 0.2, wm = 0.2, ws = 0.2;  ///< weights (sum 1)
-  double dtw_band = 0.1;   ///< Sakoe-Chiba radius as a fraction of the shifted length
+  double dtw_band = 0.1;                          ///< Sakoe-Chiba radius as a fraction of the shifted length
 };
 
 /// Scores in [0, 1] and the errors behind them.
 struct Iso18571Result {
-  double total = 0;      ///< R = wz Z + wp E_P + wm E_M + ws E_S
-  double corridor = 0;   ///< Z
-  double phase = 0;      ///< E_P
-  double magnitude = 0;  ///< E_M
-  double slope = 0;      ///< E_S
-  long shift = 0;        ///< n_ε in samples: > 0 when the comparison lags the reference
+  double total = 0;        ///< R = wz Z + wp E_P + wm E_M + ws E_S
+  double corridor = 0;     ///< Z
+  double phase = 0;        ///< E_P
+  double magnitude = 0;    ///< E_M
+  double slope = 0;        ///< E_S
+  long shift = 0;          ///< n_ε in samples: > 0 when the comparison lags the reference
   double correlation = 0;  ///< Pearson correlation at that shift
   double eps_mag = 0, eps_slope = 0;
 };

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -62,9 +62,10 @@ struct GainCase {
 
 TEST(PostCfc, GainAtClassFrequenciesInJ211Corridor) {
   const double dt = 1e-4;  // 10 kHz: the digest's crash sampling, exactly 10 x CFC 1000
-  for (const GainCase gc : {GainCase{60, CfcStandard::sae_j211, 2.0775}, GainCase{180, CfcStandard::sae_j211, 2.0775},
-                            GainCase{600, CfcStandard::sae_j211, 2.0775}, GainCase{1000, CfcStandard::sae_j211, 2.0775},
-                            GainCase{60, CfcStandard::iso_6487, 1.25 / 0.6}, GainCase{1000, CfcStandard::iso_6487, 1.25 / 0.6}}) {
+  for (const GainCase gc :
+       {GainCase{60, CfcStandard::sae_j211, 2.0775}, GainCase{180, CfcStandard::sae_j211, 2.0775},
+        GainCase{600, CfcStandard::sae_j211, 2.0775}, GainCase{1000, CfcStandard::sae_j211, 2.0775},
+        GainCase{60, CfcStandard::iso_6487, 1.25 / 0.6}, GainCase{1000, CfcStandard::iso_6487, 1.25 / 0.6}}) {
     // F_H = CFC and F_N = 1.65 CFC; J211-1 corridor at F_H +0.5/-1 dB, at F_N +0.5/-4 dB [M].
     for (const double mult : {1.0, 1.65}) {
       const double f = mult * gc.cfc;
@@ -176,9 +177,9 @@ TEST(PostCfc, PaddingLeavesNoEndTransient) {
 TEST(PostCfc, PaddingLength) {
   // max(100 samples, 10 ms, 10 decay times √2/ωd): CFC 60 at 10 kHz -> 10 √2 / 783 s = 181 samples.
   EXPECT_EQ(cfc_padding(60, 1e-4, 100000), 181u);
-  EXPECT_EQ(cfc_padding(1000, 1e-4, 100000), 100u);  // 10 ms = 100 samples; decay 11 samples
+  EXPECT_EQ(cfc_padding(1000, 1e-4, 100000), 100u);   // 10 ms = 100 samples; decay 11 samples
   EXPECT_EQ(cfc_padding(1000, 1e-5, 100000), 1000u);  // 10 ms at 100 kHz
-  EXPECT_EQ(cfc_padding(60, 1e-4, 50), 49u);  // capped by the record: a reflection needs n - 1 samples
+  EXPECT_EQ(cfc_padding(60, 1e-4, 50), 49u);          // capped by the record: a reflection needs n - 1 samples
 }
 
 TEST(PostCfc, FilterOnTimeAxis) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -106,8 +107,8 @@ TEST(PostCriteria, HicWindowSearchExactOnTwoPeaks) {
         if (m > 0 && d * std::pow(m, 2.5) > best) best = d * std::pow(m, 2.5), b1 = t[i], b2 = t[j];
       }
     const HicResult h = hic(t, a, W);
-    std::printf("  measured: HIC%.0f %.3f [%.4f, %.4f] vs brute force %.3f [%.4f, %.4f] (%.2e rel)\n", W * 1e3,
-                h.value, h.t1, h.t2, best, b1, b2, h.value / best - 1);
+    std::printf("  measured: HIC%.0f %.3f [%.4f, %.4f] vs brute force %.3f [%.4f, %.4f] (%.2e rel)\n", W * 1e3, h.value,
+                h.t1, h.t2, best, b1, b2, h.value / best - 1);
     // Trapezoid vs exact integral: (π dt/T)²/12 <= 8e-5 relative on the integral, x2.5 -> 2e-4;
     // bound 5e-4. The optimum is flat to second order, so that perturbation may move an end
     // by a sample: t1, t2 within 1.5 samples.
@@ -145,8 +146,9 @@ TEST(PostCriteria, ClipOnPlateaus) {
   const std::vector<double> a2{0.0, 0.0, 60.0, 60.0, 10.0, 10.0, 60.0, 60.0, 0.0, 0.0};
   EXPECT_NEAR(clip_cumulative(t2, a2).level, 60.0, 1e-9);
   EXPECT_NEAR(clip_single(t2, a2).level, 10.0, 1e-9);
-  EXPECT_NE(error_of([&] { clip_cumulative(std::vector<double>{0, 0.001}, std::vector<double>{1, 2}); })
-                .find("shorter than the duration"),
+  EXPECT_NE(error_of([&] {
+              clip_cumulative(std::vector<double>{0, 0.001}, std::vector<double>{1, 2});
+            }).find("shorter than the duration"),
             std::string::npos);
 }
 
@@ -192,7 +194,9 @@ TEST(PostCriteria, NijFourModesByHand) {
   EXPECT_EQ(y3.my_extension, 27);
   EXPECT_NE(error_of([&] { nij(t, {}, fz, my, y3); }).find("Fx is needed"), std::string::npos);
   EXPECT_NE(error_of([&] { nij_intercepts("hybrid4"); }).find("unknown dummy 'hybrid4'"), std::string::npos);
-  EXPECT_NE(error_of([&] { nij(t, fx, std::vector<double>{1, 2}, my, y3); }).find("mismatched lengths"),
+  EXPECT_NE(error_of([&] {
+              nij(t, fx, std::vector<double>{1, 2}, my, y3);
+            }).find("mismatched lengths"),
             std::string::npos);
 }
 
@@ -232,8 +236,7 @@ TEST(PostCriteria, ViscousCriterionOfSineAfterCfc180) {
   EXPECT_NEAR(r.t, 0.0125, 0.5 * dt);
   std::vector<double> uneven = t;
   uneven[100] += 0.3e-4;
-  EXPECT_NE(error_of([&] { viscous_criterion(uneven, d, vc_constants("H3")); }).find("not uniform"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { viscous_criterion(uneven, d, vc_constants("H3")); }).find("not uniform"), std::string::npos);
   EXPECT_NE(error_of([&] { vc_constants("Q3"); }).find("unknown dummy code 'Q3'"), std::string::npos);
 }
 
@@ -312,7 +315,9 @@ TEST(PostCriteria, BadTimeAxisIsNamed) {
   const std::vector<double> t{0.0, 0.001, 0.001, 0.003}, a{1, 2, 3, 4};
   EXPECT_NE(error_of([&] { hic(t, a, kHic15Window); }).find("HIC: time is not strictly increasing at sample 2"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { hic(std::vector<double>{0, 1}, a, kHic15Window); }).find("mismatched lengths"),
+  EXPECT_NE(error_of([&] {
+              hic(std::vector<double>{0, 1}, a, kHic15Window);
+            }).find("mismatched lengths"),
             std::string::npos);
   EXPECT_NE(error_of([&] { hic(std::vector<double>{}, std::vector<double>{}, kHic15Window); }).find("empty"),
             std::string::npos);

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,7 +22,9 @@ constexpr double kDt = 1e-4;      // the standard's 10 kHz
 constexpr std::size_t kN = 1001;  // 0.1 s
 
 // A two-lobe response (e.g. a chest acceleration): positive peak at 40 ms, rebound at 70 ms.
-double g(double t) { return 30 * std::exp(-std::pow((t - 0.04) / 0.012, 2)) - 10 * std::exp(-std::pow((t - 0.07) / 0.01, 2)); }
+double g(double t) {
+  return 30 * std::exp(-std::pow((t - 0.04) / 0.012, 2)) - 10 * std::exp(-std::pow((t - 0.07) / 0.01, 2));
+}
 
 // Sample i of g delayed by `lag` samples (integer arithmetic first, so that a shifted
 // copy has bit-identical values where it overlaps the original).
@@ -192,7 +196,8 @@ TEST(PostIso18571, CorridorFraction) {
   // y = sin 2πt on [0, 1]: |y| <= 0.5 for 1/3 of the period. Trapezoid sample weights
   // misplace at most half a step (5e-5 s) at each of the 4 crossings: within 2e-4.
   std::vector<double> t(10001), y(10001);
-  for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) * 1e-4, y[i] = std::sin(2 * M_PI * t[i]);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    t[i] = static_cast<double>(i) * 1e-4, y[i] = std::sin(2 * std::numbers::pi * t[i]);
   const std::vector<double> tb{-1.0, 2.0}, lo{-0.5, -0.5}, hi{0.5, 0.5};
   EXPECT_NEAR(corridor_fraction(t, y, tb, lo, tb, hi), 1.0 / 3.0, 2e-4);
   EXPECT_NEAR(corridor_fraction(t, y, tb, hi, tb, lo), 1.0 / 3.0, 2e-4);  // bound order does not matter
@@ -215,8 +220,9 @@ TEST(PostIso18571, BadInputIsNamed) {
   const auto T = curve();
   EXPECT_NE(error_of([&] { iso18571_rate(T, std::vector<double>(kN - 1, 0.0), kDt); }).find("mismatched lengths"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { iso18571_rate(std::vector<double>(10, 1.0), std::vector<double>(10, 1.0), kDt); })
-                .find("need at least 20"),
+  EXPECT_NE(error_of([&] {
+              iso18571_rate(std::vector<double>(10, 1.0), std::vector<double>(10, 1.0), kDt);
+            }).find("need at least 20"),
             std::string::npos);
   Iso18571Params p;
   p.wz = 0.5;
