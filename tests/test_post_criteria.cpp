@@ -116,6 +116,17 @@ TEST(PostCriteria, HicWindowSearchExactOnTwoPeaks) {
     EXPECT_NEAR(h.t1, b1, 1.5 * dt);
     EXPECT_NEAR(h.t2, b2, 1.5 * dt);
   }
+  // Any time spacing: extra samples in the quiet lead-in (a = 0 there) change neither the
+  // integrals nor the best windows, so the result is the same to round-off.
+  std::vector<double> tu, au;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 0.005) tu.push_back(t[i] + 0.3 * dt), au.push_back(0.0);
+    tu.push_back(t[i]), au.push_back(a[i]);
+  }
+  std::sort(tu.begin(), tu.end());
+  const HicResult hu = hic(tu, au, kHic36Window), h36 = hic(t, a, kHic36Window);
+  EXPECT_NEAR(hu.value, h36.value, 1e-9 * h36.value);
+  EXPECT_DOUBLE_EQ(hu.t1, h36.t1);
   EXPECT_GT(hic(t, a, kHic15Window).t1, 0.026);  // HIC15 on the second peak only
   EXPECT_LT(hic(t, a, kHic36Window).t1, 0.020);  // HIC36 starts on the first
   // Negative acceleration never contributes a window with negative mean.

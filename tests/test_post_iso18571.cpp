@@ -216,6 +216,21 @@ TEST(PostIso18571, GradeBands) {
   EXPECT_EQ(iso18571_grade(0.58), "poor");
 }
 
+TEST(PostIso18571, DegenerateCurves) {
+  // A zero reference: the corridor counts exactly matching samples, a constant curve has no
+  // correlation (no shift), 0/0 errors count as 0 and x/0 as infinite (score 0).
+  const std::vector<double> zero(100, 0.0), one(100, 1.0);
+  const Iso18571Result same = iso18571_rate(zero, zero, kDt);
+  EXPECT_EQ(same.total, 1.0);
+  const Iso18571Result off = iso18571_rate(zero, one, kDt);
+  EXPECT_EQ(off.corridor, 0.0);
+  EXPECT_EQ(off.shift, 0);
+  EXPECT_EQ(off.phase, 1.0);
+  EXPECT_EQ(off.magnitude, 0.0);
+  EXPECT_EQ(off.slope, 1.0);  // both slopes are 0: equal slopes
+  EXPECT_NEAR(off.total, 0.4, 1e-15);
+}
+
 TEST(PostIso18571, BadInputIsNamed) {
   const auto T = curve();
   EXPECT_NE(error_of([&] { iso18571_rate(T, std::vector<double>(kN - 1, 0.0), kDt); }).find("mismatched lengths"),
