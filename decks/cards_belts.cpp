@@ -265,10 +265,19 @@ void read_pretensioner(Keyword& kw) {
   p.id = c.integer(0, 0);
   if (p.id <= 0) c.error(0, "missing pretensioner id");
   const int type = c.integer(1, 1);
-  if (type != 1 && type != 4)
-    c.error(1, fmt::format("SBPRTY {} is not computed (1 pyrotechnic retractor, pull-in vs time, and 4 force vs time "
-                           "are; 2, 3, 5-9 are not)", type));
-  p.type = type == 4 ? BeltPretensioner::Type::force : BeltPretensioner::Type::pull_in;
+  using T = BeltPretensioner::Type;
+  switch (type) {
+    case 1: p.type = T::pull_in; break;
+    case 2: p.type = T::spring_on; break;
+    case 3: p.type = T::spring_off; break;
+    case 4: p.type = T::force; break;
+    case 5: p.type = T::pull_in_limited; break;
+    case 8: p.type = T::energy; break;
+    default:
+      c.error(1, fmt::format("SBPRTY {} is not computed (1, 2, 3, 4, 5 and 8 are; 6 and 7, the combined and independent "
+                             "retractor types, and 9, the energy buckle/anchor type, are not)",
+                             type));
+  }
   for (int k = 0; k < 4; ++k) {
     p.sensor_ids[k] = c.integer(2 + k, 0);
     if (p.sensor_ids[k] < 0) c.error(2 + k, "a sensor id must not be negative");
@@ -277,14 +286,20 @@ void read_pretensioner(Keyword& kw) {
   if (!l2) return kw.missing_card("SBRID TIME PTLCID", l->number);
   const Card c2(kw, *l2, kPre2);
   p.retractor_id = c2.integer(0, 0);
-  if (p.retractor_id <= 0) c2.error(0, "SBRID (the retractor the pretensioner acts on) is required");
+  if (p.retractor_id <= 0)
+    c2.error(0, p.acts_on_spring() ? "SBRID (the *ELEMENT_DISCRETE spring of SBPRTY 2 and 3) is required"
+                                   : "SBRID (the retractor the pretensioner acts on) is required");
   p.time = c2.real(1, 0.0);
   if (p.time < 0.0) c2.error(1, "TIME must not be negative");
   p.ptlcid = c2.id(2, IdKind::curve);
-  if (p.ptlcid <= 0) c2.error(2, "PTLCID (pull-in or force vs time curve) is required");
+  if (p.ptlcid <= 0 && !p.acts_on_spring()) c2.error(2, "PTLCID (pull-in, force or energy vs time curve) is required");
   p.lmtfrc = c2.real(3, 0.0);
-  if (p.lmtfrc != 0.0) c2.error(3, "LMTFRC applies to SBPRTY 5 and 8 only, which are not computed");
-  if (c2.real(4, 0.0) != 0.0) c2.error(4, "LMTPIN (pull-in limit) is not computed; leave it blank");
+  if (p.lmtfrc < 0.0) c2.error(3, "LMTFRC must not be negative");
+  if (p.lmtfrc != 0.0 && p.type != T::pull_in_limited && p.type != T::energy)
+    c2.error(3, "LMTFRC applies to SBPRTY 5 and 8 only");
+  p.lmtpin = c2.real(4, 0.0);
+  if (p.lmtpin < 0.0) c2.error(4, "LMTPIN must not be negative");
+  if (p.lmtpin != 0.0 && p.acts_on_spring()) c2.error(4, "LMTPIN (pull-in limit) applies to the retractor types 1, 4, 5, 8");
   ctx.model.belts.pretensioners.push_back(p);
   kw.reject_extra_rows();
 }

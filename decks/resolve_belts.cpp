@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -219,9 +220,18 @@ void resolve_belts(Resolver& r) {
     BeltPretensioner& p = b.pretensioners[i];
     if (index_of(b.pretensioners, p.id) != static_cast<int>(i)) r.error(p.loc, kPre, "sbprid", fmt::format("duplicate pretensioner id {}", p.id));
     p.sensors = sensors(p.sensor_ids, p.loc, kPre, "sbsid");
-    p.retractor = index_of(b.retractors, p.retractor_id);
-    if (p.retractor < 0) r.error(p.loc, kPre, "sbrid", fmt::format("retractor {} is not defined", p.retractor_id));
-    p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", false);
+    if (p.acts_on_spring()) {
+      const auto& ids = r.m.discretes.id;
+      const auto it = std::find(ids.begin(), ids.end(), p.retractor_id);
+      p.discrete = it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
+      if (p.discrete < 0)
+        r.error(p.loc, kPre, "sbrid", fmt::format("*ELEMENT_DISCRETE {} (the spring of SBPRTY 2 and 3) is not defined", p.retractor_id));
+      if (p.ptlcid > 0) p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", true);  // read, unused by types 2 and 3
+    } else {
+      p.retractor = index_of(b.retractors, p.retractor_id);
+      if (p.retractor < 0) r.error(p.loc, kPre, "sbrid", fmt::format("retractor {} is not defined", p.retractor_id));
+      p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", false);
+    }
   }
 }
 

@@ -78,6 +78,19 @@ class DiscreteBlock final : public StructuralBlock {
 
   void add_mass(const double*, double*, double*) const override {}  // springs carry no mass
 
+  /// A pretensioner spring switched on or off (translational springs only).
+  /// Switched on, its first pass books no work: the pre-load's energy was never
+  /// work done on the spring. Switched off it still bounds the step (as when on),
+  /// so that switching it on finds a step that suits it.
+  bool set_active(int e, bool on) override {
+    if (opt_.torsional) return false;
+    if (fresh_.empty()) fresh_.assign(static_cast<std::size_t>(size()), 0), dormant_.assign(static_cast<std::size_t>(size()), 0);
+    deleted[e] = on ? 0 : 1;
+    fresh_[e] = on ? 1 : 0, dormant_[e] = on ? 0 : 1;
+    if (!on) force_[e] = 0.0;
+    return true;
+  }
+
   bool rotational() const override { return opt_.torsional; }
 
   void initial_steps(const double*, const double* mass, const double* inertia, std::vector<double>& dt) override {
@@ -101,7 +114,10 @@ class DiscreteBlock final : public StructuralBlock {
   void compute(int begin, int end, const StepContext& ctx, const NodeArrays& nodes, ChunkResult& out) override {
     if (opt_.torsional) return compute_torsional(begin, end, ctx, nodes, out);
     for (int e = begin; e < end; ++e) {
-      if (deleted[e]) continue;
+      if (deleted[e]) {
+        if (!dormant_.empty() && dormant_[e] && step(e, false) < out.dt_min) out.dt_min = step(e, false), out.dt_min_element = e;
+        continue;
+      }
       const std::int32_t n1 = conn[2 * e], n2 = conn[2 * e + 1];
       const double* x1 = nodes.x + 3 * static_cast<std::size_t>(n1);
       const double* x2 = grounded_[e] ? nodes.x0 + 3 * static_cast<std::size_t>(n1) : nodes.x + 3 * static_cast<std::size_t>(n2);
@@ -135,7 +151,9 @@ class DiscreteBlock final : public StructuralBlock {
       bool limited = false;
       const double F = section_force(e, dl, rate, speed) + limit_force(e, dl, limited);
       // Trapezoidal work of the axial force over the deflection increment.
-      const double de = 0.5 * (F + force_[e]) * (dl - dl_[e]);
+      const bool fresh = !fresh_.empty() && fresh_[e];
+      if (fresh) fresh_[e] = 0;
+      const double de = fresh ? 0.0 : 0.5 * (F + force_[e]) * (dl - dl_[e]);
       out.internal_energy += de;
       force_[e] = F, dl_[e] = dl;
       if (fd_ > 0 && std::abs(dl) > fd_) {  // failure deflection FD
@@ -287,6 +305,7 @@ class DiscreteBlock final : public StructuralBlock {
   double fd_ = 0;
   std::vector<DiscreteAxis> axis_;
   std::vector<double> l0_, force_, dl_, dt_;
+  std::vector<std::uint8_t> fresh_, dormant_;  // switched on this step / switched off (set_active); empty until used
 };
 
 }  // namespace hbm

@@ -56,6 +56,10 @@ class StructuralBlock : public ElementBlock {
   /// Bytes of per-element state owned by the block.
   virtual std::size_t bytes() const = 0;
 
+  /// Switches element e on or off between element passes (the springs of
+  /// *ELEMENT_SEATBELT_PRETENSIONER SBPRTY 2 and 3); false: not supported.
+  virtual bool set_active(int, bool) { return false; }
+
   StructuralKind kind = StructuralKind::truss;
 };
 

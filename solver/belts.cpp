@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/simulation.hpp"
+
 namespace hbm {
 
 namespace {
@@ -62,7 +64,20 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
     retractor_ids_.push_back(r.id);
   }
   for (const BeltPretensioner& p : mb.pretensioners) {
-    pretensioners_.push_back({p, p.curve >= 0 ? m.curves[static_cast<std::size_t>(p.curve)] : Curve{}});
+    Pretensioner pt{p, p.curve >= 0 ? m.curves[static_cast<std::size_t>(p.curve)] : Curve{}};
+    if (p.acts_on_spring()) {
+      // SBPRTY 2: the pre-loaded spring is off until firing; 3: the lock spring is on until firing.
+      for (const auto& b : blocks)
+        if (b->kind == StructuralKind::discrete)
+          for (int e = 0; e < b->size(); ++e)
+            if (b->element_index[e] == p.discrete) pt.spring = b.get(), pt.spring_local = e;
+      if (!pt.spring || !pt.spring->set_active(pt.spring_local, p.type == BeltPretensioner::Type::spring_off))
+        throw SetupError(fmt::format("{}: *ELEMENT_SEATBELT_PRETENSIONER {}: SBRID {} is not a translational "
+                                     "*ELEMENT_DISCRETE spring (SBPRTY {} switches one {})",
+                                     m.where(p.loc), p.id, p.retractor_id, static_cast<int>(p.type),
+                                     p.type == BeltPretensioner::Type::spring_on ? "on" : "off"));
+    }
+    pretensioners_.push_back(std::move(pt));
     pretensioner_ids_.push_back(p.id);
   }
   // Which belt nodes may pass a slipring: a node of two belt elements and nothing else.
@@ -165,6 +180,11 @@ void Belts::update_pretensioners(double time) {
     const double t0 = p.def.sensors.empty() ? 0.0 : fired_at(p.def.sensors);
     if (t0 >= 1e300 || time < t0 + p.def.time) continue;
     p.state = 1, p.fire_time = t0 + p.def.time;
+    if (p.spring) {  // SBPRTY 2, 3: the spring switches at the firing time, and that is all
+      p.spring->set_active(p.spring_local, p.def.type == BeltPretensioner::Type::spring_on);
+      p.state = 2;
+      continue;
+    }
     retractors_[p.def.retractor].pretensioner = static_cast<int>(i);
   }
 }
@@ -180,22 +200,36 @@ void Belts::update_retractor(Retractor& r, double time, double dt, const double*
   if (r.pretensioner >= 0) {
     solved = true;
     Pretensioner& p = pretensioners_[static_cast<std::size_t>(r.pretensioner)];
+    using Type = BeltPretensioner::Type;
+    const Type ty = p.def.type;
     const double tau = time - p.fire_time;
-    if (p.def.type == BeltPretensioner::Type::pull_in) {
+    // The spool never winds the first element below LMIN, nor past LMTPIN of net pull-in.
+    const double lo = std::max(lmin - l0, p.def.lmtpin > 0.0 ? -(p.def.lmtpin - p.pulled) : -1e300);
+    const double hi = std::max(l - l0, lo);
+    if (ty == Type::pull_in || ty == Type::pull_in_limited) {
       // Pull-in vs time: the spool winds in the curve's length, whatever the belt force.
-      const double target = p.curve(tau);
-      d = std::max(-(target - p.pulled), lmin - l0);
-      p.pulled -= d;
-    } else {
+      d = -(p.curve(tau) - p.pulled);
+    } else if (ty == Type::force) {
       // Force vs time: the spool keeps the belt at the curve's force.
       const double F = p.curve(tau);
-      d = root_down([&](double s) { return T(s) - F; }, lmin - l0, std::max(l - l0, lmin - l0));
+      d = root_down([&](double q) { return T(q) - F; }, lo, hi);
+    } else {
+      // Energy vs time: pull in s >= 0 with the work of the belt force 1/2 (T(0) + T(-s)) s = E(t) - work done.
+      const double dE = p.curve(tau) - p.work, T0 = T(0.0);
+      d = dE > 0.0 ? -root_down([&](double q) { return dE - 0.5 * (T0 + T(-q)) * q; }, 0.0, std::max(0.0, -lo)) : 0.0;
     }
-    if (p.curve.x.empty() || tau >= p.curve.x.back()) {
-      // The pretensioner has done its stroke: the retractor locks where it is.
+    if (p.def.lmtfrc > 0.0)  // types 5, 8: the spool cannot pull the belt above LMTFRC
+      d = std::max(d, root_down([&](double q) { return T(q) - p.def.lmtfrc; }, lo, hi));
+    d = std::max(d, lo);
+    if (ty == Type::energy) p.work += 0.5 * (T(0.0) + T(d)) * -d;
+    p.pulled -= d;
+    const bool pin_reached = p.def.lmtpin > 0.0 && p.pulled >= p.def.lmtpin * (1.0 - 1e-12);
+    if (p.curve.x.empty() || tau >= p.curve.x.back() || pin_reached) {
+      // The pretensioner has done its stroke: the retractor locks where it is (a type 5/8 with its force cap).
       p.state = 2, r.pretensioner = -1;
       r.locked = true, r.lock_time = time;
       r.lock_pullout = r.pullout + d, r.p_max = 0.0, r.shift = 0.0;
+      r.force_limit = p.def.lmtfrc;
     }
   } else if (!r.locked) {
     // Sensors, then TDEL, then PULL of pull-out: lock.
@@ -217,8 +251,8 @@ void Belts::update_retractor(Retractor& r, double time, double dt, const double*
     const double p0 = r.pullout - r.lock_pullout;
     const auto G = [&](double s) {
       const double p = p0 + s;
-      if (r.unload.empty() || p >= r.p_max) return r.load(p);
-      return std::min(r.unload(p - r.shift), r.load(r.p_max));
+      const double g = r.unload.empty() || p >= r.p_max ? r.load(p) : std::min(r.unload(p - r.shift), r.load(r.p_max));
+      return r.force_limit > 0.0 ? std::min(g, r.force_limit) : g;  // LMTFRC: a load limiter after pretensioning
     };
     const double floor = r.unload.empty() ? 0.0 : r.shift + std::max(0.0, r.unload.x.front());
     const double lo = std::max(lmin - l0, floor - p0);

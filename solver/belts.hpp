@@ -27,7 +27,7 @@ class Belts {
   /// `mass` (the final nodal masses) is kept for the passed elements' steps.
   void setup(const Model& m, const std::vector<std::unique_ptr<StructuralBlock>>& blocks,
              const std::vector<const ElementBlock*>& solids, const std::uint8_t* rigid, const double* mass);
-  bool empty() const { return elements_.empty(); }
+  bool empty() const { return elements_.empty() && pretensioners_.empty() && sensors_.empty(); }
   /// At t^{n+1}: x^{n+1}, v^{n+1/2} (a node passing a slipring moves to the
   /// other strand), a^n (null on the initial pass), the step just taken.
   void update(double time, double dt, double* x, double* v, const double* accel);
@@ -84,13 +84,16 @@ class Belts {
     bool counting = false;
     double lock_pullout = 0.0, p_max = 0.0, shift = 0.0;  ///< locked: curve origin, largest pull-out, unload shift
     double force = 0.0;
+    double force_limit = 0.0;  ///< locked: the belt force cap of a type 5/8 pretensioner's LMTFRC (0: none)
     int pretensioner = -1;    ///< acting pretensioner (index), -1: none
   };
   struct Pretensioner {
     BeltPretensioner def;
-    Curve curve;              ///< pull-in (type 1) or force (type 4) vs time since firing (constant beyond its ends)
+    Curve curve;              ///< pull-in (1, 5), force (4) or energy (8) vs time since firing (constant beyond its ends)
     int state = 0;            ///< 0 waiting, 1 acting, 2 done
-    double fire_time = 0.0, pulled = 0.0;
+    double fire_time = 0.0, pulled = 0.0, work = 0.0;  ///< pulled: net pull-in; work: type 8's work on the belt
+    StructuralBlock* spring = nullptr;  ///< types 2, 3: the block of the *ELEMENT_DISCRETE spring
+    int spring_local = -1;
   };
 
   void update_sensors(double time, const double* x, const double* accel);

@@ -92,15 +92,21 @@ struct BeltSlipring {
 
 /// *ELEMENT_SEATBELT_PRETENSIONER.
 struct BeltPretensioner {
-  enum class Type { pull_in = 1, force = 4 };  ///< SBPRTY 1 (pull-in vs time), 4 (force vs time)
+  /// SBPRTY: 1 pull-in vs time, 2 pre-loaded spring becomes active, 3 lock spring
+  /// removed, 4 force vs time, 5 pull-in vs time with force limiter LMTFRC,
+  /// 8 energy vs time with force limiter (docs/theory/seatbelts.md).
+  enum class Type { pull_in = 1, spring_on = 2, spring_off = 3, force = 4, pull_in_limited = 5, energy = 8 };
   int id = 0;
   Type type = Type::pull_in;
   std::array<int, 4> sensor_ids{};
   std::vector<int> sensors;           ///< into ModelBelts::sensors (resolved; empty: fires at TIME)
-  int retractor_id = 0, retractor = -1;
+  int retractor_id = 0, retractor = -1;  ///< SBRID: the retractor (types 1, 4, 5, 8) ...
+  int discrete = -1;                  ///< ... or the *ELEMENT_DISCRETE spring (types 2, 3), into Model::discretes
   double time = 0.0;                  ///< delay after a sensor fires (no sensor: the firing time)
-  int ptlcid = 0, curve = -1;         ///< pull-in vs time (type 1), force vs time (type 4)
-  double lmtfrc = 0.0;                ///< read (types 5, 8 only)
+  int ptlcid = 0, curve = -1;         ///< pull-in (1, 5), force (4) or energy (8) vs time; unused by 2, 3
+  double lmtfrc = 0.0;                ///< types 5, 8: force limit (0: none)
+  double lmtpin = 0.0;                ///< types 1, 4, 5, 8: pull-in limit (0: none)
+  bool acts_on_spring() const { return type == Type::spring_on || type == Type::spring_off; }
   SourceLoc loc;
 };
 

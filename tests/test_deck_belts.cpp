@@ -1,5 +1,6 @@
 // Seat belt keywords (*MAT_SEATBELT, *SECTION_SEATBELT, *ELEMENT_SEATBELT,
 // _SLIPRING, _RETRACTOR, _SENSOR, _PRETENSIONER): fields, resolution, errors.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "test_deck_util.hpp"
@@ -105,9 +106,33 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   // Orientation-dependent friction on the slipring.
   e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "3", "", "", "4"}) + cols({"0.5"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "k", "not computed")) << test::dump(e);
-  // Pretensioner types that are not computed.
-  e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "5", "1"}) + cols({"1", "0.5", "9"})));
-  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbprty", "SBPRTY 5")) << test::dump(e);
+  // Pretensioner types that are not computed (6, 7, 9), and limits on the types they do not apply to.
+  for (const char* t : {"6", "7", "9"}) {
+    e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", t, "1"}) + cols({"1", "0.5", "9"})));
+    EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbprty", fmt::format("SBPRTY {} is not computed", t)))
+        << test::dump(e);
+  }
+  e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "1", "1"}) + cols({"1", "0.5", "9", "2.0"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "lmtfrc", "SBPRTY 5 and 8 only")) << test::dump(e);
+  // SBPRTY 2/3 name an *ELEMENT_DISCRETE spring: a retractor id that is no spring is refused.
+  e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "3", "1"}) + cols({"1", "0.5"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbrid", "*ELEMENT_DISCRETE 1")) << test::dump(e);
+}
+
+TEST(DeckBelts, PretensionerTypesFiveAndEightWithLimits) {
+  TempDir d;
+  const Model m = test::read_text(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "5", "1"}) +
+                                               cols({"1", "0.5", "9", "2.5", "30.0"}) +
+                                               "*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"3", "8", "1"}) +
+                                               cols({"1", "0.5", "9", "3.0"})));
+  const auto& p = m.belts.pretensioners;
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[1].type, BeltPretensioner::Type::pull_in_limited);
+  EXPECT_EQ(p[1].lmtfrc, 2.5);
+  EXPECT_EQ(p[1].lmtpin, 30.0);
+  EXPECT_EQ(p[2].type, BeltPretensioner::Type::energy);
+  EXPECT_EQ(p[2].lmtfrc, 3.0);
+  EXPECT_EQ(p[2].retractor, 0);
 }
 
 TEST(DeckBelts, BadValuesAndIdsNameTheField) {

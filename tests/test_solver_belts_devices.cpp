@@ -492,6 +492,113 @@ TEST(SeatbeltPretensioner, ForceVersusTimeHoldsTheBeltAtItsCurve) {
 }
 
 
+/// A retractor on a 40 mm belt (4 elements of 10 mm) whose far end is held until
+/// `release` and then pulled out at `v_out`; a pretensioner of `type` fired at
+/// t = 0 (no sensor) with `curve` and its limits.
+struct PretensionRun {
+  double pulled, tension_end, lock_time, pullout;
+  int state;
+};
+RetractorRig limited_rig(BeltPretensioner::Type type, std::vector<double> cx, std::vector<double> cy, double lmtfrc,
+                         double lmtpin, double release, double v_out) {
+  // A stiff locked retractor (100 kN/mm): after the stroke it pays out ~0.01 mm at these forces.
+  RetractorRig r = retractor_rig(0.0, 4, 10.0, {0.0, 1.0}, {0.0, 100.0}, 0.0);
+  Model& m = r.m;
+  m.spcs.push_back({r.end_node, kDofY | kDofZ, {}});
+  PrescribedMotion pm;  // held (v = 0) until `release`, then v_out along x
+  pm.node = r.end_node, pm.dof = 1;
+  pm.curve_index = test::add_curve(m, {0.0, release, release + 5.0, 1e6}, {0.0, 0.0, v_out, v_out});
+  m.prescribed.push_back(pm);
+  BeltSensor s;
+  s.id = 1, s.type = BeltSensor::Type::time, s.time = 0.0;
+  m.belts.sensors.push_back(s);
+  m.belts.retractors[0].sensors = {0};
+  BeltPretensioner p;
+  p.id = 1, p.type = type, p.sensors = {0}, p.retractor = 0, p.lmtfrc = lmtfrc, p.lmtpin = lmtpin;
+  p.curve = test::add_curve(m, std::move(cx), std::move(cy));
+  m.belts.pretensioners.push_back(p);
+  return r;
+}
+
+TEST(SeatbeltPretensioner, Type5StopsAtItsForceLimitThenLimitsTheLoad) {
+  // SBPRTY 5: 20 mm of pull-in over 50 ms against a held belt (40 mm, S = 100 kN) with
+  // LMTFRC 2 kN: the spool stops where the tension reaches 2 kN, p = 40 F / (S + F) =
+  // 0.784 mm (sum of l0 = 40 - p, the length 40); locked afterwards with the 2 kN cap, the
+  // belt pulled out from 55 ms (11 mm by 85 ms with the 5 ms ramp) pays out at 2 kN.
+  constexpr double F = 2.0;
+  RetractorRig r = limited_rig(BeltPretensioner::Type::pull_in_limited, {0.0, 50.0}, {0.0, 20.0}, F, 0.0, 55.0, 0.4);
+  r.m.control.end_time = 85.0;
+  Simulation sim(r.m);
+  double pulled_50 = 0.0, tension_50 = 0.0, spool = 0.0, mean = 0.0;
+  int n = 0;
+  while (!sim.finished()) {
+    sim.step();
+    if (pulled_50 == 0.0 && sim.belts().pretensioner_state(0) == 2)
+      pulled_50 = -sim.belts().retractor_pullout(0), tension_50 = force(sim, r.last_el);
+    if (sim.time() > 62.0) {  // paying out: the spool at its cap, the belt's far end on average
+      spool = std::max(spool, std::abs(force(sim, r.first_el) / F - 1.0));
+      mean += force(sim, r.last_el), ++n;
+    }
+  }
+  mean /= n;
+  const double paid = sim.belts().retractor_pullout(0) + pulled_50;
+  std::printf("[ belts ] type 5: pulled %.5g mm (closed form %.5g), tension %.5g kN; paying out: spool |T/F - 1| %.3g, "
+              "mean far-end tension %.5g kN, paid out %.4g mm\n",
+              pulled_50, 40.0 * F / (kS + F), tension_50, spool, mean, paid);
+  // 0.5 %: the pull-in at 0.4 mm/ms rings the belt by S v / c = 0.013 kN (0.6 % of F), mostly
+  // in the other elements; the spool itself meets F exactly each cycle.
+  EXPECT_NEAR(pulled_50, 40.0 * F / (kS + F), 0.005 * 40.0 * F / (kS + F));
+  EXPECT_NEAR(tension_50, F, 0.01 * F);
+  // Paying out at the cap: the spool's element at F to the bisection's precision (1e-9); the
+  // undamped belt between a constant-force spool and the moving end rings by +-5 % (the lock's
+  // 0.02 mm step and the pull's start), so its mean over 23 ms: 1 %.
+  EXPECT_LT(spool, 1e-9);
+  EXPECT_NEAR(mean, F, 0.01 * F);
+  // The 11 mm pulled out went through the spool as belt at strain F / S: 11 / (1 + F / S)
+  // (0.1 mm: the ringing's +-5 % of the belt's 1 mm stretch).
+  EXPECT_NEAR(paid, 11.0 / (1.0 + F / kS), 0.1);
+}
+
+TEST(SeatbeltPretensioner, Type8PullsInItsEnergy) {
+  // SBPRTY 8: E(t) = 0.05 kN mm (0.05 J) over 50 ms against the held 40 mm belt: the
+  // work of the tension T(p) = S p / (40 - p) is W(p) = S (40 ln(40 / (40 - p)) - p).
+  constexpr double E = 0.05;
+  RetractorRig r = limited_rig(BeltPretensioner::Type::energy, {0.0, 50.0}, {0.0, E}, 0.0, 0.0, 1e6, 0.0);
+  r.m.control.end_time = 52.0;
+  Simulation sim(r.m);
+  double p = 0.0, T = 0.0;  // at the end of the stroke
+  while (!sim.finished()) {
+    sim.step();
+    if (p == 0.0 && sim.belts().pretensioner_state(0) == 2) p = -sim.belts().retractor_pullout(0), T = force(sim, r.last_el);
+  }
+  const auto W = [](double p) { return kS * (40.0 * std::log(40.0 / (40.0 - p)) - p); };
+  double lo = 0.0, hi = 10.0;  // W(p) = E by bisection
+  for (int i = 0; i < 100; ++i) (W(0.5 * (lo + hi)) < E ? lo : hi) = 0.5 * (lo + hi);
+  std::printf("[ belts ] type 8: pulled %.6g mm, closed form %.6g; tension %.5g kN vs %.5g\n", p, lo, T,
+              kS * lo / (40.0 - lo));
+  // 0.5 %: the spool's trapezoidal work per cycle is exact to second order in the step's
+  // pull-in (~1e-5 mm); the belt's ringing moves the tension it works against by < 0.5 %.
+  EXPECT_NEAR(p, lo, 0.005 * lo);
+  EXPECT_NEAR(T, kS * lo / (40.0 - lo), 0.01 * kS * lo / (40.0 - lo));  // 1 %: the same ringing
+}
+
+TEST(SeatbeltPretensioner, LmtpinEndsThePullIn) {
+  // SBPRTY 1 with 20 mm over 10 ms and LMTPIN 8 mm on a free belt end: it stops at 8 mm
+  // (at 4 ms) and the retractor locks there.
+  RetractorRig r = limited_rig(BeltPretensioner::Type::pull_in, {0.0, 10.0}, {0.0, 20.0}, 0.0, 8.0, 0.0, 0.0);
+  r.m.prescribed.clear();  // the far end is free
+  r.m.control.end_time = 12.0;
+  Simulation sim(r.m);
+  double done_at = -1.0;
+  while (!sim.finished()) {
+    sim.step();
+    if (done_at < 0.0 && sim.belts().pretensioner_state(0) == 2) done_at = sim.time();
+  }
+  EXPECT_NEAR(-sim.belts().retractor_pullout(0), 8.0, 1e-9);  // exact: the stroke is clamped at LMTPIN
+  EXPECT_NEAR(done_at, 4.0, 0.01);                              // 8 mm of the 2 mm/ms curve (a step late at most)
+  EXPECT_TRUE(sim.belts().retractor_locked(0));
+}
+
 TEST(SeatbeltRetractor, AccelerationSensorLocksIt) {
   // Type 1 sensor on a free 1 kg node loaded with 2 kN along y from t = 1 ms (a = 2 mm/ms^2):
   // ACC 1.5 held for ATIME 0.5 ms fires at 1.5 ms; TDEL = PULL = 0: the retractor locks then.
