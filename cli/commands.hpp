@@ -2,6 +2,7 @@
 // The hbm sub-commands; each returns the process exit status.
 
 #include <string>
+#include <vector>
 
 namespace hbm::cli {
 
@@ -20,5 +21,13 @@ struct CheckArgs {
   bool strict = false;
 };
 int check(const CheckArgs& args);
+
+struct PostArgs {
+  std::vector<std::string> runs;
+  std::string config, out;
+  bool compare = false;
+};
+/// hbm post (cli/post_command.cpp): criteria of a config on one or more runs -> results, plots, report.
+int post(const PostArgs& args);
 
 }  // namespace hbm::cli

@@ -25,6 +25,14 @@ int main(int argc, char** argv) {
   c->add_option("deck", check.deck, "keyword deck")->required()->check(CLI::ExistingFile);
   c->add_flag("--strict", check.strict, "unknown keywords are errors");
 
+  hbm::cli::PostArgs post;
+  CLI::App* p = app.add_subcommand("post", "injury criteria, ISO 18571 ratings, plots and an HTML report of runs");
+  p->add_option("runs", post.runs, "run folder(s) of hbm solve (history.h5)")->required()->check(CLI::ExistingDirectory);
+  p->add_option("--config,-c", post.config, "criteria configuration (JSON; default: peaks of every history channel)")
+      ->check(CLI::ExistingFile);
+  p->add_option("--out,-o", post.out, "output folder (default RUN/post, or RUN/post_compare)");
+  p->add_flag("--compare", post.compare, "several runs on one plot and in one table");
+
   CLI11_PARSE(app, argc, argv);
   if (show_version) {
     std::printf("hbm %s\n", hbm::version_string);
@@ -32,6 +40,7 @@ int main(int argc, char** argv) {
   }
   if (s->parsed()) return hbm::cli::solve(solve);
   if (c->parsed()) return hbm::cli::check(check);
+  if (p->parsed()) return hbm::cli::post(post);
   std::fputs(app.help().c_str(), stdout);
   return hbm::cli::kUsage;
 }

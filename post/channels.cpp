@@ -1,0 +1,280 @@
+#include "post/channels.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "post/cfc_filter.hpp"
+#include "post/h5_util.hpp"
+#include "post/injury_criteria.hpp"
+
+namespace hbm::post {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// history.h5 opened read-only; datasets read whole as doubles or ints.
+class HistoryFile {
+ public:
+  explicit HistoryFile(const fs::path& run_dir) : path_(run_dir / "history.h5"), run_(run_dir.string()) {
+    if (!fs::exists(path_)) throw std::invalid_argument(fmt::format("run {}: no history.h5", run_));
+    h5::ErrorSilencer quiet;
+    file_ = h5::Hid(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file_.valid()) throw std::invalid_argument(fmt::format("run {}: cannot open {}", run_, path_.string()));
+  }
+  const std::string& run() const { return run_; }
+  bool has(const std::string& name) const {
+    h5::ErrorSilencer quiet;
+    std::size_t pos = 0;
+    while (true) {  // every link on the way must exist (H5Lexists does not check parents)
+      pos = name.find('/', pos + 1);
+      const std::string part = name.substr(0, pos);
+      if (H5Lexists(file_.get(), part.c_str(), H5P_DEFAULT) <= 0) return false;
+      if (pos == std::string::npos) return true;
+    }
+  }
+  /// The dataset's values and its shape.
+  template <class T>
+  std::vector<T> read(const std::string& name, std::vector<hsize_t>* dims = nullptr) const {
+    if (!has(name)) throw std::invalid_argument(fmt::format("run {}: history.h5 has no /{}", run_, name));
+    h5::ErrorSilencer quiet;
+    h5::Hid d(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    h5::Hid s(H5Dget_space(d.get()), H5Sclose);
+    const int rank = H5Sget_simple_extent_ndims(s.get());
+    std::vector<hsize_t> shape(static_cast<std::size_t>(std::max(rank, 0)));
+    H5Sget_simple_extent_dims(s.get(), shape.data(), nullptr);
+    std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s.get())));
+    if (!v.empty())
+      h5::check_status(H5Dread(d.get(), std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, H5S_ALL,
+                               H5S_ALL, H5P_DEFAULT, v.data()),
+                       fmt::format("reading /{}", name), path_);
+    if (dims) *dims = shape;
+    return v;
+  }
+
+ private:
+  fs::path path_;
+  std::string run_;
+  h5::Hid file_;
+};
+
+std::string id_list(const std::vector<int>& ids) {
+  std::string s;
+  for (std::size_t i = 0; i < ids.size() && i < 20; ++i) s += fmt::format("{}{}", i ? ", " : "", ids[i]);
+  if (ids.size() > 20) s += ", ...";
+  return s.empty() ? "none" : s;
+}
+
+/// What a source reads: group, id dataset, and per quantity the dataset and physical quantity.
+struct SourceTable {
+  std::string_view source, group, ids, why;
+  struct Entry {
+    std::string_view quantity, dataset;
+    Quantity q;
+    bool vector;
+  };
+  std::vector<Entry> entries;
+};
+
+const std::vector<SourceTable>& sources() {
+  using Q = Quantity;
+  static const std::vector<SourceTable> kSources{
+      {"node", "nodout", "ids", "*DATABASE_HISTORY_NODE",
+       {{"acceleration", "acceleration", Q::acceleration, true}, {"velocity", "velocity", Q::velocity, true},
+        {"displacement", "displacement", Q::length, true}, {"coordinates", "coordinates", Q::length, true}}},
+      {"rigid_body", "rbdout", "ids", "*DATABASE_RBDOUT",
+       {{"acceleration", "acceleration", Q::acceleration, true}, {"velocity", "velocity", Q::velocity, true},
+        {"position", "position", Q::length, true},
+        {"angular_velocity", "angular_velocity", Q::angular_velocity, true}}},
+      {"contact", "rcforc", "ids", "contact interfaces", {{"force", "", Q::force, true}}},
+      {"joint", "jntforc", "ids", "*DATABASE_JNTFORC",
+       {{"force", "force", Q::force, true}, {"moment", "moment", Q::moment, true}}},
+      {"belt", "sbtout", "belt_ids", "seat belt elements",
+       {{"force", "belt_force", Q::force, false}, {"length", "belt_length", Q::length, false}}},
+      {"retractor", "sbtout", "retractor_ids", "seat belt retractors",
+       {{"pullout", "retractor_pullout", Q::length, false}, {"force", "retractor_force", Q::force, false}}},
+      {"slipring", "sbtout", "slipring_ids", "seat belt sliprings", {{"slip", "slipring_slip", Q::length, false}}},
+      {"airbag", "abstat", "ids", "control-volume airbags",
+       {{"pressure", "pressure", Q::pressure, false}, {"volume", "volume", Q::volume, false},
+        {"temperature", "temperature", Q::temperature, false}, {"gas_mass", "gas_mass", Q::mass, false},
+        {"inflow", "inflow", Q::mass_flow, false}, {"outflow", "outflow", Q::mass_flow, false}}},
+  };
+  return kSources;
+}
+
+template <class T>
+std::string names_of(const std::vector<T>& v) {
+  std::string s;
+  for (const auto& e : v) s += fmt::format("{}{}", s.empty() ? "" : ", ", e);
+  return s;
+}
+
+std::size_t index_of(const HistoryFile& h, const std::string& group, const std::string& ids_name, int id,
+                     std::string_view what) {
+  const std::string name = fmt::format("{}/{}", group, ids_name);
+  if (!h.has(name))
+    throw std::invalid_argument(fmt::format("run {}: {} {} is not in /{} (the run has none)", h.run(), what, id, name));
+  const auto ids = h.read<int>(name);
+  const auto it = std::find(ids.begin(), ids.end(), id);
+  if (it == ids.end())
+    throw std::invalid_argument(
+        fmt::format("run {}: {} {} is not in /{}/{} (there: {})", h.run(), what, id, group, ids_name, id_list(ids)));
+  return static_cast<std::size_t>(it - ids.begin());
+}
+
+/// Column `col` of a (T, n, 3) or (T, n) dataset: k = component (0..2) or -1 for (T, n).
+std::vector<double> column(const std::vector<double>& data, const std::vector<hsize_t>& dims, std::size_t col, int k,
+                           std::size_t rows) {
+  const std::size_t n = dims.size() > 1 ? static_cast<std::size_t>(dims[1]) : 1;
+  const std::size_t w = k < 0 ? 1 : 3;
+  std::vector<double> v(rows);
+  for (std::size_t i = 0; i < rows; ++i) v[i] = data[(i * n + col) * w + static_cast<std::size_t>(std::max(k, 0))];
+  return v;
+}
+
+}  // namespace
+
+std::vector<int> run_ids(const fs::path& run_dir, const std::string& group, const std::string& ids) {
+  HistoryFile h(run_dir);
+  const std::string name = fmt::format("{}/{}", group, ids);
+  return h.has(name) ? h.read<int>(name) : std::vector<int>{};
+}
+
+RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, const RunUnits& units) {
+  HistoryFile h(run_dir);
+  const std::string_view src = spec.source == "node_pair" ? std::string_view("node") : std::string_view(spec.source);
+  const auto& table = sources();
+  const auto st = std::find_if(table.begin(), table.end(), [&](const SourceTable& s) { return s.source == src; });
+  if (st == table.end()) {
+    std::vector<std::string_view> known{"node_pair"};
+    for (const auto& s : table) known.push_back(s.source);
+    throw std::invalid_argument(fmt::format("channel.source: unknown '{}' (known: {})", spec.source, names_of(known)));
+  }
+  const std::string group(st->group);
+  if (!h.has(group))
+    throw std::invalid_argument(
+        fmt::format("run {}: history.h5 has no /{} (the deck has no {})", h.run(), group, st->why));
+  const std::size_t need = spec.source == "node_pair" ? 2 : 1;
+  if (spec.ids.size() != need)
+    throw std::invalid_argument(fmt::format("channel: source {} takes {} id{}", spec.source, need, need > 1 ? "s" : ""));
+
+  RawSignal r;
+  const double tf = units.factor(Quantity::time);
+  r.t = h.read<double>(group + "/time");
+  for (double& x : r.t) x *= tf;
+  const std::size_t rows = r.t.size();
+
+  if (spec.source == "node_pair") {  // distance change |a(0) - b(0)| - |a(t) - b(t)| (compression > 0)
+    std::vector<hsize_t> dims;
+    const auto x = h.read<double>("nodout/coordinates", &dims);
+    std::vector<Vec3> a(rows), b(rows);
+    const std::size_t ia = index_of(h, group, "ids", spec.ids[0], "node");
+    const std::size_t ib = index_of(h, group, "ids", spec.ids[1], "node");
+    for (int k = 0; k < 3; ++k) {
+      const auto ca = column(x, dims, ia, k, rows), cb = column(x, dims, ib, k, rows);
+      for (std::size_t i = 0; i < rows; ++i) a[i][k] = ca[i], b[i][k] = cb[i];
+    }
+    if (!spec.quantity.empty() && spec.quantity != "distance_change")
+      throw std::invalid_argument(
+          fmt::format("channel.quantity: node_pair reads 'distance_change', not '{}'", spec.quantity));
+    r.name = fmt::format("node pair {}-{} distance change", spec.ids[0], spec.ids[1]);
+    r.quantity = Quantity::length;
+    r.components.push_back(deflection_distance(a, b));
+    for (double& v : r.components[0]) v *= units.factor(Quantity::length);
+    return r;
+  }
+
+  const std::string quantity = spec.quantity.empty() ? std::string(st->entries.front().quantity) : spec.quantity;
+  const auto e = std::find_if(st->entries.begin(), st->entries.end(),
+                              [&](const SourceTable::Entry& x) { return x.quantity == quantity; });
+  if (e == st->entries.end()) {
+    std::vector<std::string_view> known;
+    for (const auto& x : st->entries) known.push_back(x.quantity);
+    throw std::invalid_argument(fmt::format("channel.quantity: {} has no '{}' (known: {})", spec.source, quantity,
+                                            names_of(known)));
+  }
+  std::string dataset(e->dataset);
+  if (spec.source == "contact") {
+    if (spec.side != "slave" && spec.side != "master")
+      throw std::invalid_argument(fmt::format("channel.side: '{}' (slave or master)", spec.side));
+    dataset = spec.side + "_force";
+  }
+  const std::size_t col = index_of(h, group, std::string(st->ids), spec.ids[0], spec.source);
+  std::vector<hsize_t> dims;
+  const auto data = h.read<double>(fmt::format("{}/{}", group, dataset), &dims);
+  if (dims.empty() || dims[0] < rows)
+    throw std::invalid_argument(fmt::format("run {}: /{}/{} has fewer rows than /{}/time", h.run(), group, dataset, group));
+  r.quantity = e->q;
+  const double f = units.factor(e->q);
+  if (!e->vector) {
+    if (!spec.component.empty())
+      throw std::invalid_argument(fmt::format("channel.component: {} {} is a scalar", spec.source, quantity));
+    r.components.push_back(column(data, dims, col, -1, rows));
+    r.name = fmt::format("{} {} {}", spec.source, spec.ids[0], quantity);
+  } else {
+    const std::string comp = spec.component.empty() ? "resultant" : spec.component;
+    r.name = fmt::format("{} {} {} {}", spec.source, spec.ids[0], quantity, comp);
+    if (comp == "resultant") {
+      r.resultant = true;
+      for (int k = 0; k < 3; ++k) r.components.push_back(column(data, dims, col, k, rows));
+    } else if (comp == "x" || comp == "y" || comp == "z") {
+      r.components.push_back(column(data, dims, col, comp[0] - 'x', rows));
+    } else {
+      throw std::invalid_argument(fmt::format("channel.component: '{}' (x, y, z or resultant)", comp));
+    }
+  }
+  for (auto& c : r.components)
+    for (double& v : c) v *= f;
+  return r;
+}
+
+namespace {
+
+/// Uniform within 0.1 % of the mean step (cfc_filter's own test)?
+bool is_uniform(const std::vector<double>& t) {
+  if (t.size() < 3) return true;
+  const double mean = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (std::abs(t[i] - t[i - 1] - mean) > 1e-3 * mean) return false;
+  return true;
+}
+
+}  // namespace
+
+Channel finish_signal(const RawSignal& raw, int cfc) {
+  Channel c;
+  c.name = raw.name;
+  c.quantity = raw.quantity;
+  c.cfc = cfc;
+  require_time_axis(raw.t, raw.name);
+  std::vector<std::vector<double>> comps = raw.components;
+  std::vector<double> t = raw.t;
+  if (!is_uniform(t)) {  // solver histories are written at the first cycle past each output time
+    const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    std::vector<double> nt;
+    for (auto& y : comps) {
+      UniformSeries u = resample_uniform(raw.t, y, dt);
+      y = std::move(u.y);
+      nt = std::move(u.t);
+    }
+    t = std::move(nt);
+  }
+  if (cfc != 0)
+    for (auto& y : comps) y = cfc_filter(t, y, cfc);
+  c.t = std::move(t);
+  c.y = raw.resultant ? resultant(comps[0], comps[1], comps[2]) : std::move(comps[0]);
+  return c;
+}
+
+Channel filter_channel(const Channel& in, int cfc) {
+  RawSignal r{in.name, in.quantity, in.t, {in.y}, false};
+  Channel c = finish_signal(r, cfc);
+  if (cfc == 0) c.cfc = in.cfc;
+  return c;
+}
+
+}  // namespace hbm::post

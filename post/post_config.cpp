@@ -1,0 +1,265 @@
+#include "post/post_config.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+namespace hbm::post {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+/// A JSON object being read: every key must be read (or is refused by name at finish()).
+class Obj {
+ public:
+  Obj(const json& j, std::string key, const fs::path& file) : j_(j), key_(std::move(key)), file_(file) {
+    if (!j.is_object()) fail(key_, "must be an object");
+  }
+  [[noreturn]] void fail(const std::string& key, std::string_view why) const {
+    throw std::invalid_argument(fmt::format("{}: {}: {}", file_.string(), key, why));
+  }
+  std::string at(std::string_view k) const { return key_.empty() ? std::string(k) : fmt::format("{}.{}", key_, k); }
+  bool has(const std::string& k) {
+    used_.insert(k);
+    return j_.contains(k);
+  }
+  const json& raw(const std::string& k) {
+    used_.insert(k);
+    return j_.at(k);
+  }
+  std::string str(const std::string& k, std::string fallback = {}) {
+    if (!has(k)) return fallback;
+    if (!j_[k].is_string()) fail(at(k), "must be a string");
+    return j_[k].get<std::string>();
+  }
+  double num(const std::string& k, double fallback) {
+    if (!has(k)) return fallback;
+    if (!j_[k].is_number()) fail(at(k), "must be a number");
+    return j_[k].get<double>();
+  }
+  std::optional<double> opt_num(const std::string& k) {
+    if (!has(k)) return std::nullopt;
+    return num(k, 0);
+  }
+  int integer(const std::string& k) {
+    if (!has(k) || !j_[k].is_number_integer()) fail(at(k), "must be an integer");
+    return j_[k].get<int>();
+  }
+  void finish() const {
+    for (const auto& [k, v] : j_.items())
+      if (!used_.count(k)) fail(at(k), "unknown key");
+  }
+  const fs::path& file() const { return file_; }
+
+ private:
+  const json& j_;
+  std::string key_;
+  const fs::path& file_;
+  std::set<std::string> used_;
+};
+
+fs::path resolve(const fs::path& config, const std::string& p) {
+  const fs::path f(p);
+  return f.is_absolute() || config.empty() ? f : config.parent_path() / f;
+}
+
+ChannelRef read_channel(const json& j, const std::string& key, const fs::path& file) {
+  Obj o(j, key, file);
+  ChannelRef c;
+  c.run.source = o.str("source");
+  if (c.run.source.empty()) o.fail(o.at("source"), "missing (node, node_pair, rigid_body, contact, joint, belt, "
+                                                   "retractor, slipring, airbag or file)");
+  if (c.run.source == "file") {
+    c.file = resolve(file, o.str("file"));
+    c.name = o.str("name");
+    if (c.file.empty() || c.name.empty()) o.fail(key, "source file needs 'file' and 'name'");
+  } else if (c.run.source == "node_pair") {
+    if (!o.has("ids") || !o.raw("ids").is_array() || o.raw("ids").size() != 2)
+      o.fail(o.at("ids"), "node_pair needs two node ids");
+    for (const auto& v : o.raw("ids")) {
+      if (!v.is_number_integer()) o.fail(o.at("ids"), "must be integers");
+      c.run.ids.push_back(v.get<int>());
+    }
+    c.run.quantity = o.str("quantity");
+  } else {
+    c.run.ids.push_back(o.integer("id"));
+    c.run.quantity = o.str("quantity");
+    c.run.component = o.str("component");
+    c.run.side = o.str("side", "slave");
+  }
+  o.finish();
+  return c;
+}
+
+CurveRef read_curve(const json& j, const std::string& key, const fs::path& file) {
+  Obj o(j, key, file);
+  CurveRef c{resolve(file, o.str("file")), o.str("channel")};
+  if (c.file.empty() || c.channel.empty()) o.fail(key, "needs 'file' and 'channel'");
+  o.finish();
+  return c;
+}
+
+/// Channels each criterion takes: one "channel", or the named set.
+std::vector<std::string> channel_names(const std::string& criterion) {
+  if (criterion == "nij") return {"fx", "fz", "my"};
+  if (criterion == "bric") return {"wx", "wy", "wz"};
+  return {};
+}
+
+CriterionConfig read_criterion(const json& j, const std::string& key, const fs::path& file) {
+  Obj o(j, key, file);
+  CriterionConfig c;
+  c.key = key;
+  c.criterion = o.str("criterion");
+  const auto& known = known_criteria();
+  if (std::find(known.begin(), known.end(), c.criterion) == known.end()) {
+    std::string list;
+    for (const auto& k : known) list += fmt::format("{}{}", list.empty() ? "" : ", ", k);
+    o.fail(o.at("criterion"), fmt::format("unknown criterion '{}' (known: {})", c.criterion, list));
+  }
+  c.name = o.str("name", c.criterion);
+  const auto names = channel_names(c.criterion);
+  if (names.empty()) {
+    if (!o.has("channel")) o.fail(o.at("channel"), "missing");
+    c.channels["signal"] = read_channel(o.raw("channel"), o.at("channel"), file);
+  } else {
+    if (!o.has("channels")) o.fail(o.at("channels"), fmt::format("missing ({} needs {})", c.criterion, fmt::join(names, ", ")));
+    Obj ch(o.raw("channels"), o.at("channels"), file);
+    for (const auto& n : names) {
+      if (!ch.has(n)) ch.fail(ch.at(n), "missing");
+      c.channels[n] = read_channel(ch.raw(n), ch.at(n), file);
+    }
+    ch.finish();
+  }
+  if (o.has("cfc")) {
+    const json& v = o.raw("cfc");
+    if (v.is_string() && v.get<std::string>() == "none") c.cfc = 0;
+    else if (v.is_number_integer() && (v == 0 || v == 60 || v == 180 || v == 600 || v == 1000)) c.cfc = v.get<int>();
+    else o.fail(o.at("cfc"), "must be 60, 180, 600, 1000, 0 or \"none\"");
+  }
+  c.unit = o.str("unit");
+  if (!c.unit.empty()) {
+    try {
+      parse_unit(c.unit);
+    } catch (const std::invalid_argument& e) {
+      o.fail(o.at("unit"), e.what());
+    }
+  }
+  if (o.has("irv")) {
+    const json& v = o.raw("irv");
+    if (v.is_number()) {
+      c.irv = v.get<double>();
+    } else {
+      Obj irv(v, o.at("irv"), file);
+      c.irv_table = irv.str("table");
+      c.irv_key = irv.str("key");
+      if (c.irv_table != "3yo") irv.fail(irv.at("table"), fmt::format("unknown table '{}' (known: 3yo)", c.irv_table));
+      if (c.irv_key.empty()) irv.fail(irv.at("key"), "missing");
+      irv.finish();
+    }
+  }
+  if (o.has("test")) c.test = read_curve(o.raw("test"), o.at("test"), file);
+  if (o.has("corridor")) {
+    Obj co(o.raw("corridor"), o.at("corridor"), file);
+    const fs::path f = resolve(file, co.str("file"));
+    const std::string lo = co.str("lower"), hi = co.str("upper");
+    if (f.empty() || lo.empty() || hi.empty()) co.fail(o.at("corridor"), "needs 'file', 'lower' and 'upper'");
+    co.finish();
+    c.corridor_lower = CurveRef{f, lo};
+    c.corridor_upper = CurveRef{f, hi};
+  }
+  if (o.has("rating_window")) {
+    const json& w = o.raw("rating_window");
+    if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number() || !(w[0] < w[1]))
+      o.fail(o.at("rating_window"), "must be [t_begin, t_end] in s, t_begin < t_end");
+    c.rating_window = std::pair{w[0].get<double>(), w[1].get<double>()};
+  }
+  if (c.criterion == "vc") {
+    c.dummy = o.str("dummy");
+    c.vc_scale = o.opt_num("scale");
+    c.vc_dc = o.opt_num("deformation_constant");
+    if (c.dummy.empty() == !(c.vc_scale && c.vc_dc))
+      o.fail(key, "vc needs either 'dummy' (H3, HF, ...) or 'scale' and 'deformation_constant' (m)");
+  }
+  if (c.criterion == "nij") {
+    c.dummy = o.str("intercepts", "hybrid3_50m");
+    c.condyle_offset = o.num("condyle_offset", 0.0);
+  }
+  if (c.criterion == "clip3ms" || c.criterion == "clip3ms_single") c.duration = o.num("duration", 0.003);
+  o.finish();
+  return c;
+}
+
+}  // namespace
+
+const std::vector<std::string>& known_criteria() {
+  static const std::vector<std::string> k{"peak", "max",  "min", "hic15", "hic36", "clip3ms", "clip3ms_single",
+                                          "deflection", "vc", "nij", "bric"};
+  return k;
+}
+
+PostConfig parse_post_config(const std::string& text, const fs::path& path) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
+  }
+  PostConfig c;
+  c.path = path;
+  Obj o(j, "", path);
+  if (o.has("units")) {
+    Obj u(o.raw("units"), "units", path);
+    try {
+      c.units = run_units(u.str("length", "mm"), u.str("time", "ms"), u.str("mass", "kg"));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: {}", path.string(), e.what()));
+    }
+    u.finish();
+  }
+  if (!o.has("criteria") || !o.raw("criteria").is_array() || o.raw("criteria").empty())
+    o.fail("criteria", "must be a non-empty list");
+  const json& list = o.raw("criteria");
+  for (std::size_t i = 0; i < list.size(); ++i)
+    c.criteria.push_back(read_criterion(list[i], fmt::format("criteria[{}]", i), path));
+  o.finish();
+  return c;
+}
+
+PostConfig read_post_config(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the config", path.string()));
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  return parse_post_config(text, path);
+}
+
+PostConfig default_post_config(const fs::path& run_dir) {
+  PostConfig c;
+  auto add = [&](const std::string& source, int id, const std::string& quantity, const std::string& name) {
+    CriterionConfig k;
+    k.key = fmt::format("default {}", name);
+    k.name = name;
+    k.criterion = "peak";
+    k.channels["signal"].run = RunChannelSpec{source, {id}, quantity, "", "slave"};
+    c.criteria.push_back(std::move(k));
+  };
+  for (int id : run_ids(run_dir, "nodout", "ids")) add("node", id, "acceleration", fmt::format("node_{}_accel", id));
+  for (int id : run_ids(run_dir, "rbdout", "ids")) add("rigid_body", id, "acceleration", fmt::format("rigid_body_{}_accel", id));
+  for (int id : run_ids(run_dir, "rcforc", "ids")) add("contact", id, "force", fmt::format("contact_{}_force", id));
+  for (int id : run_ids(run_dir, "abstat", "ids")) add("airbag", id, "pressure", fmt::format("airbag_{}_pressure", id));
+  for (int id : run_ids(run_dir, "sbtout", "belt_ids")) add("belt", id, "force", fmt::format("belt_{}_force", id));
+  if (c.criteria.empty())
+    throw std::invalid_argument(fmt::format("run {}: no nodout, rbdout, rcforc, abstat or sbtout channels for the "
+                                            "default criteria; give --config",
+                                            run_dir.string()));
+  return c;
+}
+
+}  // namespace hbm::post
