@@ -243,6 +243,21 @@ bool is_uniform(const std::vector<double>& t) {
   return true;
 }
 
+/// Step for resampling an uneven axis: the median step (an hbm history is written at the first
+/// cycle past each multiple of the output interval DT, so steps are DT ± one cycle, and the last
+/// row at the end time may be closer), rounded to two significant digits when that moves it by
+/// less than 2 %: DT is usually a round number (0.05 ms), and a grid on it keeps the HIC windows
+/// (15 ms, 36 ms) whole numbers of steps.
+double resampling_step(const std::vector<double>& t) {
+  std::vector<double> steps(t.size() - 1);
+  for (std::size_t i = 1; i < t.size(); ++i) steps[i - 1] = t[i] - t[i - 1];
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  const double median = steps[steps.size() / 2];
+  const double p = std::pow(10.0, std::floor(std::log10(median)) - 1);
+  const double round = std::round(median / p) * p;
+  return std::abs(round - median) < 0.02 * median ? round : median;
+}
+
 }  // namespace
 
 Channel finish_signal(const RawSignal& raw, int cfc) {
@@ -254,7 +269,7 @@ Channel finish_signal(const RawSignal& raw, int cfc) {
   std::vector<std::vector<double>> comps = raw.components;
   std::vector<double> t = raw.t;
   if (!is_uniform(t)) {  // solver histories are written at the first cycle past each output time
-    const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    const double dt = resampling_step(t);
     std::vector<double> nt;
     for (auto& y : comps) {
       UniformSeries u = resample_uniform(raw.t, y, dt);

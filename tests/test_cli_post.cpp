@@ -44,8 +44,8 @@ std::string slurp(const fs::path& p) {
 void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 
 // Pulses (deck units mm, ms, kg):
-//   head: nodes 1-8 of a 10 mm hex and rigid part 2 accelerate as a = A sin(π t / T) for
-//   0 <= t <= T (x for the nodes, y for the body), A = 80 g, T = 30 ms;
+//   head: node 13 and rigid part 2 accelerate as a = A sin(π t / T) for 0 <= t <= T (x for
+//   the node, y for the body), A = 80 g, T = 30 ms, driven by forces m a(t);
 //   chest: node 12 moves by -D/2 (1 - cos(π t / Tc)) along x over 0..2 Tc, node 11 is fixed
 //   100 mm away on the same line, so the pair's distance change is D/2 (1 - cos(π t / Tc)),
 //   D = 40 mm, Tc = 20 ms. Histories every 0.05 ms (20 kHz).
@@ -71,10 +71,11 @@ std::string pulse_deck() {
       std::snprintf(l, sizeof l, "%8d%16.4f%16.4f%16.4f\n", 20 * b + i + 1, c[i][0], c[i][1] + 50 * b, c[i][2]);
       s << l;
     }
-  s << "      11          0.0000        200.0000          0.0000\n      12        100.0000        200.0000          0.0000\n";
+  s << "      11          0.0000        200.0000          0.0000\n      12        100.0000        200.0000          0.0000\n"
+    << "      13          0.0000        300.0000          0.0000\n";
   s << "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n"
     << "       2       2      21      22      23      24      25      26      27      28\n";
-  s << "*ELEMENT_MASS\n       1      11             1.0\n       2      12             1.0\n";
+  s << "*ELEMENT_MASS\n       1      11             1.0\n       2      12             1.0\n       3      13             1.0\n";
   const double g_mm_ms2 = kG * 1e-3;
   s << "*DEFINE_CURVE\n         1\n";
   for (int i = 0; i <= 400; ++i) {  // 0.1 ms points
@@ -86,16 +87,14 @@ std::string pulse_deck() {
     const double t = 0.1 * i;
     s << line("%20.6f%20.10e\n", t, -0.5 * kD * (1 - std::cos(kPi * t / kTc)));
   }
-  s << "*BOUNDARY_PRESCRIBED_MOTION_NODE\n";
-  for (int n = 1; n <= 8; ++n) {
-    std::snprintf(l, sizeof l, "%10d%10d%10d%10d%10.1f\n", n, 1, 1, 1, 1.0);
-    s << l;
-  }
-  s << "        12         1         2         2       1.0\n";
-  s << "*BOUNDARY_PRESCRIBED_MOTION_RIGID\n         2         2         1         1       1.0\n";
+  // Head: node 13 (1 kg, no element) under a force of 1 kg x a(t) along x; rigid body 2 (1 g of
+  // mass, rho V = 1e-6 kg/mm³ x 1000 mm³) under 1e-3 kg x a(t) along y at its node 21. Forces, not
+  // prescribed motion: the histories report the acceleration of the force balance, a = F / m.
+  s << "*LOAD_NODE_POINT\n        13         1         1       1.0\n        21         2         1     0.001\n";
+  s << "*BOUNDARY_PRESCRIBED_MOTION_NODE\n        12         1         2         2       1.0\n";
   s << "*BOUNDARY_SPC_NODE\n        11         0         1         1         1\n"
     << "        12         0         0         1         1\n";
-  s << "*DATABASE_HISTORY_NODE\n         1        11        12\n*END\n";
+  s << "*DATABASE_HISTORY_NODE\n        13        11        12\n*END\n";
   return s.str();
 }
 
@@ -130,15 +129,15 @@ const char* kConfig = R"({
   "units": {"length": "mm", "time": "ms", "mass": "kg"},
   "criteria": [
     {"name": "head_peak", "criterion": "peak", "cfc": 1000,
-     "channel": {"source": "node", "id": 1, "quantity": "acceleration"},
+     "channel": {"source": "node", "id": 13, "quantity": "acceleration"},
      "test": {"file": "test.csv", "channel": "head"},
      "corridor": {"file": "test.csv", "lower": "lower", "upper": "upper"}},
     {"name": "head_hic15", "criterion": "hic15", "cfc": 1000,
-     "channel": {"source": "node", "id": 1, "quantity": "acceleration"}, "irv": {"table": "3yo", "key": "HIC"}},
+     "channel": {"source": "node", "id": 13, "quantity": "acceleration"}, "irv": {"table": "3yo", "key": "HIC"}},
     {"name": "head_hic36", "criterion": "hic36", "cfc": 1000,
-     "channel": {"source": "node", "id": 1, "quantity": "acceleration"}},
+     "channel": {"source": "node", "id": 13, "quantity": "acceleration"}},
     {"name": "head_clip", "criterion": "clip3ms", "cfc": 1000,
-     "channel": {"source": "node", "id": 1, "quantity": "acceleration"}},
+     "channel": {"source": "node", "id": 13, "quantity": "acceleration"}},
     {"name": "chest_deflection", "criterion": "deflection", "cfc": 180,
      "channel": {"source": "node_pair", "ids": [11, 12]}, "irv": 34},
     {"name": "chest_vc", "criterion": "vc", "cfc": 180, "dummy": "H3",
@@ -176,25 +175,34 @@ TEST(CliPost, CriteriaOfAPrescribedPulseRunMatchTheirClosedForms) {
   // Peak: 80 g at 15 ms.
   const auto peak = result(j, "head_peak");
   EXPECT_EQ(peak["unit"], "g");
-  EXPECT_NEAR(peak["value"].get<double>(), kA, 0.1);
-  EXPECT_NEAR(peak["time_s"][0].get<double>(), 0.015, 1e-4);
+  // Tolerance 2e-3 g: sum of the bounds 6.6e-4 g = output samples 0.05 ms apart, linear
+  // between them, A (π h / T)² / 8 = 2.7e-4 g, twice (resampling, and the sample nearest the
+  // peak, A (π h / 2T)² / 2 = 2.7e-4 g), and the load curve's 0.1 ms points, 1.1e-4 g; CFC 1000
+  // passes 16.7 Hz with a gain 1 - 4e-9.
+  EXPECT_NEAR(peak["value"].get<double>(), kA, 2e-3);
+  EXPECT_NEAR(peak["time_s"][0].get<double>(), 0.015, 5e-5);  // one output step
   // HIC15: a 15 ms window is below the free optimum 0.670 T, so the centred 15 ms window.
   const double hic15 = half_sine_hic(kA, T, 0.015);
   const auto h15 = result(j, "head_hic15");
-  EXPECT_NEAR(h15["value"].get<double>() / hic15 - 1, 0, 5e-3);
+  // 1e-3 relative: the curve errors above (< 1e-5 of A) enter with the power 2.5; the trapezoid
+  // rule on 0.05 ms steps 2e-5 (test_post_criteria.cpp). (Issue 9 asks 0.5 %.)
+  EXPECT_NEAR(h15["value"].get<double>() / hic15 - 1, 0, 1e-3);
   EXPECT_NEAR(h15["rirv"].get<double>(), h15["value"].get<double>() / 570, 1e-12);
   // HIC36: the free optimum Δ* = 2T x/π with x cot x = 0.6 (Newton).
   double x = 1.0;
   for (int i = 0; i < 50; ++i) x -= (x / std::tan(x) - 0.6) / (1 / std::tan(x) - x / (std::sin(x) * std::sin(x)));
   const double hic36 = half_sine_hic(kA, T, 2 * T * x / kPi);
-  EXPECT_NEAR(result(j, "head_hic36")["value"].get<double>() / hic36 - 1, 0, 5e-3);
+  EXPECT_NEAR(result(j, "head_hic36")["value"].get<double>() / hic36 - 1, 0, 1e-3);
   // 3 ms clip (cumulative): the level held for T - 2 t1 = 3 ms, L = A sin(π t1 / T).
   const double clip = kA * std::sin(kPi * (T - 0.003) / 2 / T);
-  EXPECT_NEAR(result(j, "head_clip")["value"].get<double>(), clip, 0.1);
+  // 2e-3 g: the clip is exact for the piecewise-linear curve, which lies within 6.6e-4 g of the sine.
+  EXPECT_NEAR(result(j, "head_clip")["value"].get<double>(), clip, 2e-3);
   // Deflection D at Tc; rIRV against 34 mm.
   const auto def = result(j, "chest_deflection");
   EXPECT_EQ(def["unit"], "mm");
-  EXPECT_NEAR(def["value"].get<double>(), kD, 0.02);
+  // 3e-3 mm: CFC 180 passes the 25 Hz cosine with a gain 1 - (25/374)^4 = 1 - 2e-5 (8e-4 mm),
+  // linear resampling of 0.05 ms steps D/2 (π h / Tc)² / 8 = 1.5e-4 mm.
+  EXPECT_NEAR(def["value"].get<double>(), kD, 3e-3);
   EXPECT_NEAR(def["rirv"].get<double>(), def["value"].get<double>() / 34, 1e-12);
   // VC = SF δ δ' / DC with δ = D/2 (1 - cos u), u = π t / Tc: max of (1 - cos u) sin u at
   // u = 2π/3, value 3√3/4; so VCmax = SF (D² π / 4 Tc)(3√3/4) / DC at t = 2 Tc / 3 (H3: 1.3, 0.229 m).
@@ -202,13 +210,16 @@ TEST(CliPost, CriteriaOfAPrescribedPulseRunMatchTheirClosedForms) {
   const double vc = 1.3 * (Dm * Dm * kPi / (4 * Tc)) * (3 * std::sqrt(3.0) / 4) / 0.229;
   const auto v = result(j, "chest_vc");
   EXPECT_EQ(v["unit"], "m/s");
-  EXPECT_NEAR(v["value"].get<double>() / vc - 1, 0, 5e-3);
-  EXPECT_NEAR(v["time_s"][0].get<double>(), 2 * Tc / 3, 2e-4);
+  // 1e-3 relative: the filter's 2e-5 gain loss in δ and δ', the 5-point stencil's O(h⁴) error
+  // (1e-10) and the resampling above.
+  EXPECT_NEAR(v["value"].get<double>() / vc - 1, 0, 1e-3);
+  EXPECT_NEAR(v["time_s"][0].get<double>(), 2 * Tc / 3, 5e-5);  // one output step
   // The rigid body: 80 g in y.
-  EXPECT_NEAR(result(j, "body_ay")["value"].get<double>(), kA, 0.1);
-  // The simulated pulse against its closed form: inside the corridor, ISO 18571 excellent.
+  EXPECT_NEAR(result(j, "body_ay")["value"].get<double>(), kA, 2e-3);  // as the peak
+  // The simulated pulse against its closed form: within 6.6e-4 g of it, so inside the corridor
+  // ±(10 % + 2 g) everywhere, and ISO 18571 near 1 (Z = E_P = 1; E_M, E_S lose ~1e-4).
   EXPECT_NEAR(peak["corridor_fraction"].get<double>(), 1.0, 1e-12);
-  EXPECT_GT(peak["iso18571"]["total"].get<double>(), 0.94);
+  EXPECT_GT(peak["iso18571"]["total"].get<double>(), 0.999);
   EXPECT_EQ(peak["iso18571"]["grade"], "excellent");
   std::printf("measured: peak %.6f g at %.5f s, HIC15 %.4f (closed %.4f), HIC36 %.4f (closed %.4f), clip %.4f (closed "
               "%.4f), deflection %.5f mm, VC %.6f (closed %.6f) at %.5f s, body %.5f g, ISO 18571 %.5f\n",
@@ -246,8 +257,8 @@ TEST(CliPost, CompareModePutsRunsOnOnePlot) {
   EXPECT_EQ(j["results"].size(), 14u);
   EXPECT_EQ(result(j, "head_hic15", "run1")["value"], result(j, "head_hic15", "run2")["value"]);
   const std::string svg = slurp(out / "plots" / "02_head_hic15.svg");
-  EXPECT_NE(svg.find(">run1: node 1 acceleration resultant</text>"), std::string::npos) << svg.substr(0, 400);
-  EXPECT_NE(svg.find(">run2: node 1 acceleration resultant</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">run1: node 13 acceleration resultant</text>"), std::string::npos) << svg.substr(0, 400);
+  EXPECT_NE(svg.find(">run2: node 13 acceleration resultant</text>"), std::string::npos);
   // Two runs without --compare: refused.
   EXPECT_EQ(run("post " + (d / "run1").string() + " " + (d / "run2").string()).status, 2);
 }
@@ -268,10 +279,10 @@ TEST(CliPost, BadInputIsNamedAndLeavesNoReport) {
     for (const auto& e : fs::directory_iterator(d))
       EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
   };
-  const std::string node = R"("channel": {"source": "node", "id": 1, "quantity": "acceleration"})";
+  const std::string node = R"("channel": {"source": "node", "id": 13, "quantity": "acceleration"})";
   expect_refused(R"({"criteria": [{"criterion": "peak", "channel": {"source": "node", "id": 999}}]})",
                  "criteria[0] (peak).channel: run " + (d / "run1").string() +
-                     ": node 999 is not in /nodout/ids (there: 1, 11, 12)");
+                     ": node 999 is not in /nodout/ids (there: 13, 11, 12)");
   expect_refused(R"({"criteria": [{"criterion": "peak", "channel": {"source": "airbag", "id": 1}}]})",
                  "history.h5 has no /abstat (the deck has no control-volume airbags)");
   expect_refused(R"({"criteria": [{"criterion": "hic99", )" + node + "}]}", "criteria[0].criterion: unknown criterion 'hic99'");
