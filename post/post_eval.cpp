@@ -140,12 +140,14 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
       r.times = {n.max.t};
       r.extra = {{"NTE", n.nte.value}, {"NTF", n.ntf.value}, {"NCE", n.nce.value}, {"NCF", n.ncf.value}};
       r.plot_unit = si_unit(Quantity::dimensionless);  // "1"
+      r.plot_quantity = "Nij";
       r.curves.push_back(curve(fmt::format("{}: Nij", run.label), Channel{"Nij", q, ch[0].t, n.series, 0}, 1,
                                PlotCurve::Kind::run));
     } else {
       for (const Channel& x : ch) require_quantity(c, x, Quantity::angular_velocity);
       value_si = bric(ch[0].y, ch[1].y, ch[2].y);
       r.plot_unit = si_unit(Quantity::angular_velocity);
+      r.plot_quantity = quantity_name(Quantity::angular_velocity);
       for (const Channel& x : ch) r.curves.push_back(curve(label(x), x, 1, PlotCurve::Kind::run));
     }
   } else {
@@ -184,6 +186,7 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
     }
     const auto [pu, pf] = report_unit(c, ch.quantity, false);
     r.plot_unit = pu;
+    r.plot_quantity = c.criterion == "vc" || c.criterion == "deflection" ? "deflection" : quantity_name(ch.quantity);
     r.curves.push_back(curve(label(ch), ch, pf, PlotCurve::Kind::run));
     signal = std::move(ch);
   }

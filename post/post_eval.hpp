@@ -33,6 +33,7 @@ struct CriterionResult {
   std::optional<double> corridor_fraction;
   std::vector<std::pair<std::string, double>> extra;  ///< further values (Nij modes ...)
   std::string plot_unit;                              ///< unit of the plotted curves
+  std::string plot_quantity;                          ///< what they measure (axis label)
   std::vector<PlotCurve> curves;                      ///< the criterion's signal (and the test / corridor)
 };
 

@@ -49,10 +49,14 @@ std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<Cri
   for (std::size_t i = 0; i < config.criteria.size(); ++i) {
     PlotSpec p;
     bool first = true;
-    std::string unit;
+    std::string unit, quantity, value_unit;
+    std::size_t runs = 0;
+    const std::vector<double>* times = nullptr;
+    double value = 0;
     for (const CriterionResult& r : results) {
       if (r.index != i) continue;
-      unit = r.plot_unit;
+      unit = r.plot_unit, quantity = r.plot_quantity, times = &r.times, value = r.value, value_unit = r.unit;
+      ++runs;
       for (const PlotCurve& c : r.curves) {
         if (c.kind != PlotCurve::Kind::run && !first) continue;
         const auto style = c.kind == PlotCurve::Kind::run    ? PlotSeries::Style::line
@@ -65,8 +69,11 @@ std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<Cri
     }
     if (first) continue;
     p.x_label = "time [ms]";
-    p.y_label = fmt::format("{} [{}]", config.criteria[i].criterion == "nij" ? "Nij" : "signal", unit);
-    if (!p.series.empty() && p.series.size() == 1) p.y_label = fmt::format("{} [{}]", p.series[0].label, unit);
+    p.y_label = fmt::format("{} [{}]", quantity, unit);
+    if (runs == 1 && times) {  // mark the peak time or the window / interval of the criterion
+      for (double t : *times) p.markers.push_back(1e3 * t);
+      p.title += fmt::format(" = {:.5g} {}", value, value_unit == "1" ? "" : value_unit);
+    }
     p.id = file_stem(i, config.criteria[i].name);
     plots.push_back({p.id, render_svg(p), p.title});
   }

@@ -135,9 +135,16 @@ std::string render_svg(const PlotSpec& plot) {
       if (std::isfinite(x[i]) && std::isfinite(y[i])) pts += fmt::format("{:.2f},{:.2f} ", X(x[i]), Y(y[i]));
     o += fmt::format("<polyline fill=\"none\" {} points=\"{}\"/>\n", style, pts);
   }
+  for (double m : plot.markers)
+    if (std::isfinite(m))
+      o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" stroke=\"#2ca02c\" "
+                       "stroke-dasharray=\"4 4\"/>\n",
+                       X(m), mt, mt + ph);
   o += "</g>\n";
-  // legend, top right inside the plot
-  const double lw = 250, lh = 18.0 * static_cast<double>(plot.series.size()) + 8;
+  // legend, top right inside the plot, as wide as its longest label (about 6.6 px a character at 12 px)
+  std::size_t longest = 0;
+  for (const auto& s : plot.series) longest = std::max(longest, s.label.size());
+  const double lw = std::min(pw - 12, 52 + 6.6 * static_cast<double>(longest)), lh = 18.0 * static_cast<double>(plot.series.size()) + 8;
   if (!plot.series.empty()) {
     const double lx = ml + pw - lw - 6, ly = mt + 6;
     o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.85\" "

@@ -17,6 +17,7 @@ struct PlotSeries {
 struct PlotSpec {
   std::string title, x_label, y_label;
   std::vector<PlotSeries> series;
+  std::vector<double> markers;  ///< x positions marked by thin vertical lines (e.g. a HIC window)
   int width = 720, height = 420;
   std::string id = "plot";  ///< unique within a page (names the clip path)
 };

@@ -98,10 +98,18 @@ std::string pulse_deck() {
   return s.str();
 }
 
+fs::path temp_root() { return fs::temp_directory_path() / ("hbm_cli_post_" + std::to_string(getpid())); }
+
+/// Removes the run folder after the last test.
+struct Cleanup : ::testing::Environment {
+  void TearDown() override { fs::remove_all(temp_root()); }
+};
+[[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
+
 // The run is made once for all tests of this file (about a second).
 const fs::path& run_dir() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("hbm_cli_post_" + std::to_string(getpid()));
+    const fs::path d = temp_root();
     fs::remove_all(d);
     fs::create_directories(d);
     write(d / "pulse.k", pulse_deck());

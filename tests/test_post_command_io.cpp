@@ -17,6 +17,7 @@
 #include "post/channels.hpp"
 #include "post/h5_util.hpp"
 #include "post/post_config.hpp"
+#include "post/post_eval.hpp"
 #include "post/recorded.hpp"
 #include "post/svg_plot.hpp"
 
@@ -248,6 +249,41 @@ TEST(PostInput, EverySourceReadsItsHistoryGroup) {
   fs::remove_all(dir);
 }
 
+// Nij, BrIC and a table rIRV on recorded channels (kN, kN·mm, ms): hand values.
+TEST(PostEvaluate, NijBricAndTableIrvOnRecordedChannels) {
+  const fs::path dir = temp_dir("eval");
+  // Fz = 3.403 kN = Fzt/2 (tension), My = -67.5 kN·mm = -Mye/2 (extension; Hybrid III 50M
+  // intercepts 6806 N, 135 N·m), Fx = 0: NTE = 1/2 + 1/2 = 1. ωx = 33.125 rad/s = ωxC/2
+  // (average critical values), ωy = ωz = 0: BrIC = 0.5. Deflection 17 mm = 0.5 x 34 mm.
+  std::string csv = "time [ms], fx [kN], fz [kN], my [kNmm], wx [rad/s], wy [rad/s], wz [rad/s], d [mm]\n";
+  for (int i = 0; i <= 30; ++i) csv += fmt::format("{}, 0, 3.403, -67.5, 33.125, 0, 0, {}\n", 0.1 * i, i == 15 ? 17.0 : 1.0);
+  write(dir / "neck.csv", csv);
+  auto ch = [](const char* n) { return fmt::format(R"({{"source": "file", "file": "neck.csv", "name": "{}"}})", n); };
+  const std::string json = fmt::format(
+      R"({{"criteria": [{{"name": "n", "criterion": "nij", "channels": {{"fx": {}, "fz": {}, "my": {}}}}},
+                        {{"name": "b", "criterion": "bric", "channels": {{"wx": {}, "wy": {}, "wz": {}}}}},
+                        {{"name": "d", "criterion": "deflection", "channel": {},
+                          "irv": {{"table": "3yo", "key": "sternum_displacement"}}}}]}})",
+      ch("fx"), ch("fz"), ch("my"), ch("wx"), ch("wy"), ch("wz"), ch("d"));
+  const PostConfig cfg = parse_post_config(json, dir / "post.json");
+  const auto r = evaluate(cfg, {{dir, "rec"}});
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_NEAR(r[0].value, 1.0, 1e-12);  // round-off of the unit conversions
+  EXPECT_EQ(r[0].extra[0].first, "NTE");
+  EXPECT_NEAR(r[0].extra[0].second, 1.0, 1e-12);
+  EXPECT_NEAR(r[1].value, 0.5, 1e-12);
+  EXPECT_NEAR(r[2].value, 17.0, 1e-12);
+  EXPECT_EQ(r[2].unit, "mm");
+  EXPECT_NEAR(r[2].times[0], 1.5e-3, 1e-15);
+  EXPECT_NEAR(*r[2].rirv, 0.5, 1e-12);  // 0.017 m / 0.034 m
+  // A criterion on the wrong quantity is refused by name.
+  const PostConfig bad = parse_post_config(
+      fmt::format(R"({{"criteria": [{{"name": "h", "criterion": "hic15", "channel": {}}}]}})", ch("fz")), dir / "p.json");
+  EXPECT_EQ(error_of([&] { evaluate(bad, {{dir, "rec"}}); }),
+            "criteria[0] (h): hic15 needs a channel of acceleration; 'fz' is force");
+  fs::remove_all(dir);
+}
+
 TEST(PostPlot, TicksAndSvgStructure) {
   const auto u = nice_ticks(0, 1, 5);
   ASSERT_EQ(u.size(), 6u);
@@ -256,12 +292,16 @@ TEST(PostPlot, TicksAndSvgStructure) {
   ASSERT_EQ(t.size(), 5u);
   EXPECT_DOUBLE_EQ(t.front(), 0);
   EXPECT_DOUBLE_EQ(t.back(), 80);
-  PlotSpec p{"head <a>", "time [ms]", "acceleration [g]", {{"run", {0, 1, 2}, {0, 5, 0}}, {"test", {0, 2}, {1, 1}, PlotSeries::Style::test}}};
+  PlotSpec p;
+  p.title = "head <a>", p.x_label = "time [ms]", p.y_label = "acceleration [g]";
+  p.series = {{"run", {0, 1, 2}, {0, 5, 0}}, {"test", {0, 2}, {1, 1}, PlotSeries::Style::test}};
+  p.markers = {1.0};
   const std::string svg = render_svg(p);
   EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
   EXPECT_NE(svg.find("head &lt;a&gt;"), std::string::npos);
   EXPECT_NE(svg.find(">time [ms]</text>"), std::string::npos);
-  EXPECT_NE(svg.find("stroke-dasharray=\"6 3\""), std::string::npos);
+  EXPECT_NE(svg.find("stroke-dasharray=\"6 3\""), std::string::npos);  // the test curve
+  EXPECT_NE(svg.find("stroke=\"#2ca02c\" stroke-dasharray=\"4 4\""), std::string::npos);  // the marker
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '<') - std::count(svg.begin(), svg.end(), '>'), 0);  // tags closed
 }
 
