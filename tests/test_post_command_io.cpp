@@ -178,6 +178,20 @@ TEST(PostInput, ConfigRefusesUnknownCriteriaAndKeysByName) {
   EXPECT_EQ(ok.criteria[0].channels.at("signal").run.ids, std::vector<int>{1});
 }
 
+// The example configuration of docs/user-guide.md parses (so the guide stays in step with the reader).
+TEST(PostInput, UserGuideExampleConfigParses) {
+  std::ifstream in(fs::path(HBM_SOURCE_DIR) / "docs" / "user-guide.md");
+  const std::string guide{std::istreambuf_iterator<char>(in), {}};
+  const auto section = guide.find("### `hbm post");
+  ASSERT_NE(section, std::string::npos);
+  const auto begin = guide.find("```json\n", section);
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = guide.find("```", begin + 8);
+  const PostConfig c = parse_post_config(guide.substr(begin + 8, end - begin - 8), "user-guide.md");
+  EXPECT_EQ(c.criteria.size(), 8u);
+  EXPECT_EQ(c.criteria[4].channels.size(), 3u);  // nij: fx fz my
+}
+
 // A history.h5 written by hand with the schema's names (docs/hdf5-schema.md) and known
 // values: each source reads the right dataset, column and unit factor (mm/ms/kg deck units).
 TEST(PostInput, EverySourceReadsItsHistoryGroup) {
