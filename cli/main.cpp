@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
 
   hbm::cli::PostArgs post;
   CLI::App* p = app.add_subcommand("post", "injury criteria, ISO 18571 ratings, plots and an HTML report of runs");
-  p->add_option("runs", post.runs, "run folder(s) of hbm solve (history.h5)")->required()->check(CLI::ExistingDirectory);
+  p->add_option("runs", post.runs, "run folder(s) of hbm solve (history.h5)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   p->add_option("--config,-c", post.config, "criteria configuration (JSON; default: peaks of every history channel)")
       ->check(CLI::ExistingFile);
   p->add_option("--out,-o", post.out, "output folder (default RUN/post, or RUN/post_compare)");

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 int post(const PostArgs& args) {
   try {
     if (args.runs.size() > 1 && !args.compare)
-      throw std::invalid_argument(fmt::format("{} runs given: add --compare to put them on one plot", args.runs.size()));
+      throw std::invalid_argument(
+          fmt::format("{} runs given: add --compare to put them on one plot", args.runs.size()));
     std::vector<post::RunRef> runs;
     for (const std::string& r : args.runs) {
       const fs::path dir = fs::path(r).lexically_normal();
@@ -30,7 +31,8 @@ int post(const PostArgs& args) {
     const post::PostConfig config =
         args.config.empty() ? post::default_post_config(runs.front().dir) : post::read_post_config(args.config);
     const auto results = post::evaluate(config, runs);
-    const fs::path out = args.out.empty() ? runs.front().dir / (args.compare ? "post_compare" : "post") : fs::path(args.out);
+    const fs::path out =
+        args.out.empty() ? runs.front().dir / (args.compare ? "post_compare" : "post") : fs::path(args.out);
     const std::size_t plots = post::write_post_outputs(out, runs, config, results);
     for (const auto& r : results)
       fmt::print("{:<24} {:<24} {:<14} {:>12.6g} {}\n", r.run, r.name, r.criterion, r.value, r.unit);

@@ -49,8 +49,8 @@ class HistoryFile {
     H5Sget_simple_extent_dims(s.get(), shape.data(), nullptr);
     std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s.get())));
     if (!v.empty())
-      h5::check_status(H5Dread(d.get(), std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, H5S_ALL,
-                               H5S_ALL, H5P_DEFAULT, v.data()),
+      h5::check_status(H5Dread(d.get(), std::is_same_v<T, int> ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                               H5P_DEFAULT, v.data()),
                        fmt::format("reading /{}", name), path_);
     if (dims) *dims = shape;
     return v;
@@ -83,25 +83,49 @@ struct SourceTable {
 const std::vector<SourceTable>& sources() {
   using Q = Quantity;
   static const std::vector<SourceTable> kSources{
-      {"node", "nodout", "ids", "*DATABASE_HISTORY_NODE",
-       {{"acceleration", "acceleration", Q::acceleration, true}, {"velocity", "velocity", Q::velocity, true},
-        {"displacement", "displacement", Q::length, true}, {"coordinates", "coordinates", Q::length, true}}},
-      {"rigid_body", "rbdout", "ids", "*DATABASE_RBDOUT",
-       {{"acceleration", "acceleration", Q::acceleration, true}, {"velocity", "velocity", Q::velocity, true},
+      {"node",
+       "nodout",
+       "ids",
+       "*DATABASE_HISTORY_NODE",
+       {{"acceleration", "acceleration", Q::acceleration, true},
+        {"velocity", "velocity", Q::velocity, true},
+        {"displacement", "displacement", Q::length, true},
+        {"coordinates", "coordinates", Q::length, true}}},
+      {"rigid_body",
+       "rbdout",
+       "ids",
+       "*DATABASE_RBDOUT",
+       {{"acceleration", "acceleration", Q::acceleration, true},
+        {"velocity", "velocity", Q::velocity, true},
         {"position", "position", Q::length, true},
         {"angular_velocity", "angular_velocity", Q::angular_velocity, true}}},
       {"contact", "rcforc", "ids", "contact interfaces", {{"force", "", Q::force, true}}},
-      {"joint", "jntforc", "ids", "*DATABASE_JNTFORC",
+      {"joint",
+       "jntforc",
+       "ids",
+       "*DATABASE_JNTFORC",
        {{"force", "force", Q::force, true}, {"moment", "moment", Q::moment, true}}},
-      {"belt", "sbtout", "belt_ids", "seat belt elements",
+      {"belt",
+       "sbtout",
+       "belt_ids",
+       "seat belt elements",
        {{"force", "belt_force", Q::force, false}, {"length", "belt_length", Q::length, false}}},
-      {"retractor", "sbtout", "retractor_ids", "seat belt retractors",
+      {"retractor",
+       "sbtout",
+       "retractor_ids",
+       "seat belt retractors",
        {{"pullout", "retractor_pullout", Q::length, false}, {"force", "retractor_force", Q::force, false}}},
       {"slipring", "sbtout", "slipring_ids", "seat belt sliprings", {{"slip", "slipring_slip", Q::length, false}}},
-      {"airbag", "abstat", "ids", "control-volume airbags",
-       {{"pressure", "pressure", Q::pressure, false}, {"volume", "volume", Q::volume, false},
-        {"temperature", "temperature", Q::temperature, false}, {"gas_mass", "gas_mass", Q::mass, false},
-        {"inflow", "inflow", Q::mass_flow, false}, {"outflow", "outflow", Q::mass_flow, false}}},
+      {"airbag",
+       "abstat",
+       "ids",
+       "control-volume airbags",
+       {{"pressure", "pressure", Q::pressure, false},
+        {"volume", "volume", Q::volume, false},
+        {"temperature", "temperature", Q::temperature, false},
+        {"gas_mass", "gas_mass", Q::mass, false},
+        {"inflow", "inflow", Q::mass_flow, false},
+        {"outflow", "outflow", Q::mass_flow, false}}},
   };
   return kSources;
 }
@@ -160,7 +184,8 @@ RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, c
         fmt::format("run {}: history.h5 has no /{} (the deck has no {})", h.run(), group, st->why));
   const std::size_t need = spec.source == "node_pair" ? 2 : 1;
   if (spec.ids.size() != need)
-    throw std::invalid_argument(fmt::format("channel: source {} takes {} id{}", spec.source, need, need > 1 ? "s" : ""));
+    throw std::invalid_argument(
+        fmt::format("channel: source {} takes {} id{}", spec.source, need, need > 1 ? "s" : ""));
 
   RawSignal r;
   const double tf = units.factor(Quantity::time);
@@ -194,8 +219,8 @@ RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, c
   if (e == st->entries.end()) {
     std::vector<std::string_view> known;
     for (const auto& x : st->entries) known.push_back(x.quantity);
-    throw std::invalid_argument(fmt::format("channel.quantity: {} has no '{}' (known: {})", spec.source, quantity,
-                                            names_of(known)));
+    throw std::invalid_argument(
+        fmt::format("channel.quantity: {} has no '{}' (known: {})", spec.source, quantity, names_of(known)));
   }
   std::string dataset(e->dataset);
   if (spec.source == "contact") {
@@ -207,7 +232,8 @@ RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, c
   std::vector<hsize_t> dims;
   const auto data = h.read<double>(fmt::format("{}/{}", group, dataset), &dims);
   if (dims.empty() || dims[0] < rows)
-    throw std::invalid_argument(fmt::format("run {}: /{}/{} has fewer rows than /{}/time", h.run(), group, dataset, group));
+    throw std::invalid_argument(
+        fmt::format("run {}: /{}/{} has fewer rows than /{}/time", h.run(), group, dataset, group));
   r.quantity = e->q;
   const double f = units.factor(e->q);
   if (!e->vector) {

@@ -21,10 +21,10 @@ struct Channel {
 
 /// Where a run channel comes from (config "channel" object; docs/user-guide.md "hbm post").
 struct RunChannelSpec {
-  std::string source;     ///< node, node_pair, rigid_body, contact, belt, retractor, slipring, airbag, joint
-  std::vector<int> ids;   ///< one id; two for node_pair
-  std::string quantity;   ///< per source (node: acceleration, velocity, displacement, coordinates; ...)
-  std::string component;  ///< vector quantities: x, y, z or resultant (default); empty for scalars
+  std::string source;          ///< node, node_pair, rigid_body, contact, belt, retractor, slipring, airbag, joint
+  std::vector<int> ids;        ///< one id; two for node_pair
+  std::string quantity;        ///< per source (node: acceleration, velocity, displacement, coordinates; ...)
+  std::string component;       ///< vector quantities: x, y, z or resultant (default); empty for scalars
   std::string side = "slave";  ///< contact: slave or master force
 };
 

@@ -74,8 +74,10 @@ ChannelRef read_channel(const json& j, const std::string& key, const fs::path& f
   Obj o(j, key, file);
   ChannelRef c;
   c.run.source = o.str("source");
-  if (c.run.source.empty()) o.fail(o.at("source"), "missing (node, node_pair, rigid_body, contact, joint, belt, "
-                                                   "retractor, slipring, airbag or file)");
+  if (c.run.source.empty())
+    o.fail(o.at("source"),
+           "missing (node, node_pair, rigid_body, contact, joint, belt, "
+           "retractor, slipring, airbag or file)");
   if (c.run.source == "file") {
     c.file = resolve(file, o.str("file"));
     c.name = o.str("name");
@@ -130,7 +132,8 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
     if (!o.has("channel")) o.fail(o.at("channel"), "missing");
     c.channels["signal"] = read_channel(o.raw("channel"), o.at("channel"), file);
   } else {
-    if (!o.has("channels")) o.fail(o.at("channels"), fmt::format("missing ({} needs {})", c.criterion, fmt::join(names, ", ")));
+    if (!o.has("channels"))
+      o.fail(o.at("channels"), fmt::format("missing ({} needs {})", c.criterion, fmt::join(names, ", ")));
     Obj ch(o.raw("channels"), o.at("channels"), file);
     for (const auto& n : names) {
       if (!ch.has(n)) ch.fail(ch.at(n), "missing");
@@ -140,9 +143,12 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
   }
   if (o.has("cfc")) {
     const json& v = o.raw("cfc");
-    if (v.is_string() && v.get<std::string>() == "none") c.cfc = 0;
-    else if (v.is_number_integer() && (v == 0 || v == 60 || v == 180 || v == 600 || v == 1000)) c.cfc = v.get<int>();
-    else o.fail(o.at("cfc"), "must be 60, 180, 600, 1000, 0 or \"none\"");
+    if (v.is_string() && v.get<std::string>() == "none")
+      c.cfc = 0;
+    else if (v.is_number_integer() && (v == 0 || v == 60 || v == 180 || v == 600 || v == 1000))
+      c.cfc = v.get<int>();
+    else
+      o.fail(o.at("cfc"), "must be 60, 180, 600, 1000, 0 or \"none\"");
   }
   c.unit = o.str("unit");
   if (!c.unit.empty()) {
@@ -200,8 +206,8 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
 }  // namespace
 
 const std::vector<std::string>& known_criteria() {
-  static const std::vector<std::string> k{"peak", "max",  "min", "hic15", "hic36", "clip3ms", "clip3ms_single",
-                                          "deflection", "vc", "nij", "bric"};
+  static const std::vector<std::string> k{"peak",           "max",        "min", "hic15", "hic36", "clip3ms",
+                                          "clip3ms_single", "deflection", "vc",  "nij",   "bric"};
   return k;
 }
 
@@ -251,14 +257,16 @@ PostConfig default_post_config(const fs::path& run_dir) {
     c.criteria.push_back(std::move(k));
   };
   for (int id : run_ids(run_dir, "nodout", "ids")) add("node", id, "acceleration", fmt::format("node_{}_accel", id));
-  for (int id : run_ids(run_dir, "rbdout", "ids")) add("rigid_body", id, "acceleration", fmt::format("rigid_body_{}_accel", id));
+  for (int id : run_ids(run_dir, "rbdout", "ids"))
+    add("rigid_body", id, "acceleration", fmt::format("rigid_body_{}_accel", id));
   for (int id : run_ids(run_dir, "rcforc", "ids")) add("contact", id, "force", fmt::format("contact_{}_force", id));
   for (int id : run_ids(run_dir, "abstat", "ids")) add("airbag", id, "pressure", fmt::format("airbag_{}_pressure", id));
   for (int id : run_ids(run_dir, "sbtout", "belt_ids")) add("belt", id, "force", fmt::format("belt_{}_force", id));
   if (c.criteria.empty())
-    throw std::invalid_argument(fmt::format("run {}: no nodout, rbdout, rcforc, abstat or sbtout channels for the "
-                                            "default criteria; give --config",
-                                            run_dir.string()));
+    throw std::invalid_argument(
+        fmt::format("run {}: no nodout, rbdout, rcforc, abstat or sbtout channels for the "
+                    "default criteria; give --config",
+                    run_dir.string()));
   return c;
 }
 

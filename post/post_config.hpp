@@ -40,10 +40,10 @@ struct CriterionConfig {
   std::optional<CurveRef> corridor_lower, corridor_upper;
   std::optional<std::pair<double, double>> rating_window;  ///< s
   // criterion parameters
-  std::string dummy;                  ///< vc: dummy code (H3 ...); nij: intercepts name
+  std::string dummy;                      ///< vc: dummy code (H3 ...); nij: intercepts name
   std::optional<double> vc_scale, vc_dc;  ///< vc constants (DC in m) instead of a dummy
-  double condyle_offset = 0;          ///< nij (m)
-  double duration = 0.003;            ///< clip (s)
+  double condyle_offset = 0;              ///< nij (m)
+  double duration = 0.003;                ///< clip (s)
 };
 
 struct PostConfig {

@@ -31,19 +31,32 @@ class RecordedCache {
 
 std::string quantity_name(Quantity q) {
   switch (q) {
-    case Quantity::time: return "time";
-    case Quantity::length: return "length";
-    case Quantity::velocity: return "velocity";
-    case Quantity::acceleration: return "acceleration";
-    case Quantity::force: return "force";
-    case Quantity::moment: return "moment";
-    case Quantity::pressure: return "pressure";
-    case Quantity::volume: return "volume";
-    case Quantity::angular_velocity: return "angular velocity";
-    case Quantity::mass: return "mass";
-    case Quantity::mass_flow: return "mass flow";
-    case Quantity::temperature: return "temperature";
-    case Quantity::dimensionless: return "dimensionless";
+    case Quantity::time:
+      return "time";
+    case Quantity::length:
+      return "length";
+    case Quantity::velocity:
+      return "velocity";
+    case Quantity::acceleration:
+      return "acceleration";
+    case Quantity::force:
+      return "force";
+    case Quantity::moment:
+      return "moment";
+    case Quantity::pressure:
+      return "pressure";
+    case Quantity::volume:
+      return "volume";
+    case Quantity::angular_velocity:
+      return "angular velocity";
+    case Quantity::mass:
+      return "mass";
+    case Quantity::mass_flow:
+      return "mass flow";
+    case Quantity::temperature:
+      return "temperature";
+    case Quantity::dimensionless:
+      return "dimensionless";
   }
   return "?";
 }
@@ -55,8 +68,7 @@ std::pair<std::string, double> report_unit(const CriterionConfig& c, Quantity q,
     const Unit u = parse_unit(c.unit);
     if (u.quantity == q) return {c.unit, u.factor};
     if (strict)
-      throw std::invalid_argument(
-          fmt::format("{}.unit: '{}' is not a unit of {}", c.key, c.unit, quantity_name(q)));
+      throw std::invalid_argument(fmt::format("{}.unit: '{}' is not a unit of {}", c.key, c.unit, quantity_name(q)));
   }
   const std::string d(default_report_unit(q));
   return {d, parse_unit(d).factor};
@@ -76,8 +88,8 @@ Channel load(const CriterionConfig& c, const std::string& which, const RunRef& r
 
 void require_quantity(const CriterionConfig& c, const Channel& ch, Quantity q) {
   if (ch.quantity != q)
-    throw std::invalid_argument(fmt::format("{} ({}): {} needs a channel of {}; '{}' is {}", c.key, c.name,
-                                            c.criterion, quantity_name(q), ch.name, quantity_name(ch.quantity)));
+    throw std::invalid_argument(fmt::format("{} ({}): {} needs a channel of {}; '{}' is {}", c.key, c.name, c.criterion,
+                                            quantity_name(q), ch.name, quantity_name(ch.quantity)));
 }
 
 PlotCurve curve(const std::string& label, const Channel& ch, double factor, PlotCurve::Kind kind) {
@@ -109,8 +121,7 @@ void same_axis(const CriterionConfig& c, const std::vector<const Channel*>& chan
   }
 }
 
-CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const PostConfig& cfg,
-                             RecordedCache& files) {
+CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const PostConfig& cfg, RecordedCache& files) {
   CriterionResult r;
   r.run = run.label;
   r.name = c.name;
@@ -122,7 +133,8 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
   auto label = [&](const Channel& ch) { return fmt::format("{}: {}", run.label, ch.name); };
 
   if (k == "nij" || k == "bric") {
-    const auto names = k == "nij" ? std::vector<std::string>{"fx", "fz", "my"} : std::vector<std::string>{"wx", "wy", "wz"};
+    const auto names =
+        k == "nij" ? std::vector<std::string>{"fx", "fz", "my"} : std::vector<std::string>{"wx", "wy", "wz"};
     std::vector<Channel> ch;
     for (const auto& n : names) ch.push_back(load(c, n, run, cfg, files));
     same_axis(c, {&ch[0], &ch[1], &ch[2]});
@@ -141,8 +153,8 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
       r.extra = {{"NTE", n.nte.value}, {"NTF", n.ntf.value}, {"NCE", n.nce.value}, {"NCF", n.ncf.value}};
       r.plot_unit = si_unit(Quantity::dimensionless);  // "1"
       r.plot_quantity = "Nij";
-      r.curves.push_back(curve(fmt::format("{}: Nij", run.label), Channel{"Nij", q, ch[0].t, n.series, 0}, 1,
-                               PlotCurve::Kind::run));
+      r.curves.push_back(
+          curve(fmt::format("{}: Nij", run.label), Channel{"Nij", q, ch[0].t, n.series, 0}, 1, PlotCurve::Kind::run));
     } else {
       for (const Channel& x : ch) require_quantity(c, x, Quantity::angular_velocity);
       value_si = bric(ch[0].y, ch[1].y, ch[2].y);
@@ -167,7 +179,8 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
       value_si = h.value, r.times = {h.t1, h.t2};
     } else if (k == "clip3ms" || k == "clip3ms_single") {
       require_quantity(c, ch, Quantity::acceleration);
-      const ClipResult cl = k == "clip3ms" ? clip_cumulative(ch.t, ch.y, c.duration) : clip_single(ch.t, ch.y, c.duration);
+      const ClipResult cl =
+          k == "clip3ms" ? clip_cumulative(ch.t, ch.y, c.duration) : clip_single(ch.t, ch.y, c.duration);
       value_si = cl.level, q = Quantity::acceleration, r.times = {cl.t1, cl.t2};
     } else if (k == "vc") {
       require_quantity(c, ch, Quantity::length);
@@ -204,8 +217,8 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
   }
 
   if ((c.test || c.corridor_lower) && !signal)
-    throw std::invalid_argument(fmt::format("{}: a test curve or corridor needs a one-channel criterion, not {}",
-                                            c.key, c.criterion));
+    throw std::invalid_argument(
+        fmt::format("{}: a test curve or corridor needs a one-channel criterion, not {}", c.key, c.criterion));
   const double pf = parse_unit(r.plot_unit).factor;
   auto recorded = [&](const CurveRef& ref, const std::string& key) -> const Channel& {
     try {

@@ -25,7 +25,7 @@ struct CriterionResult {
   std::size_t index = 0;  ///< position of the criterion in the config
   std::string run;        ///< run label
   std::string name, criterion;
-  double value = 0;       ///< in `unit`
+  double value = 0;  ///< in `unit`
   std::string unit;
   std::vector<double> times;  ///< s: the peak's time, or the window / interval (t1, t2)
   std::optional<double> rirv;

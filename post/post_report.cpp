@@ -81,8 +81,8 @@ std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<Cri
 }
 
 json result_json(const CriterionResult& r, const std::string& plot) {
-  json j{{"run", r.run}, {"name", r.name}, {"criterion", r.criterion}, {"value", r.value}, {"unit", r.unit},
-         {"time_s", r.times}};
+  json j{{"run", r.run},     {"name", r.name}, {"criterion", r.criterion},
+         {"value", r.value}, {"unit", r.unit}, {"time_s", r.times}};
   if (r.rirv) j["rirv"] = *r.rirv;
   if (r.rating)
     j["iso18571"] = {{"total", r.rating->total},         {"grade", std::string(iso18571_grade(r.rating->total))},
@@ -128,10 +128,11 @@ std::string report_html(const std::vector<RunRef>& runs, const PostConfig& confi
         "<td>{}</td><td class=\"n\">{}</td></tr>\n",
         html_escape(r.run), html_escape(r.name), r.criterion, num(r.value), html_escape(r.unit), times,
         r.rirv ? num(*r.rirv) : "",
-        r.rating ? fmt::format("{:.3f} ({}; Z {:.3f}, E<sub>P</sub> {:.3f}, E<sub>M</sub> {:.3f}, E<sub>S</sub> {:.3f})",
-                               r.rating->total, iso18571_grade(r.rating->total), r.rating->corridor, r.rating->phase,
-                               r.rating->magnitude, r.rating->slope)
-                 : std::string(),
+        r.rating
+            ? fmt::format("{:.3f} ({}; Z {:.3f}, E<sub>P</sub> {:.3f}, E<sub>M</sub> {:.3f}, E<sub>S</sub> {:.3f})",
+                          r.rating->total, iso18571_grade(r.rating->total), r.rating->corridor, r.rating->phase,
+                          r.rating->magnitude, r.rating->slope)
+            : std::string(),
         r.corridor_fraction ? fmt::format("{:.1f} %", 100 * *r.corridor_fraction) : std::string());
   }
   h += "</table>\n<h2>Plots</h2>\n";
@@ -150,10 +151,10 @@ std::size_t write_post_outputs(const fs::path& out_in, const std::vector<RunRef>
                                const std::vector<CriterionResult>& results) {
   const fs::path out = fs::absolute(out_in).lexically_normal();
   const fs::path target = out.filename().empty() ? out.parent_path() : out;
-  if (fs::exists(target) && !(fs::is_directory(target) && (fs::is_empty(target) || fs::exists(target / "results.json"))))
-    throw std::invalid_argument(
-        fmt::format("--out {}: exists and is not an earlier hbm post output (no results.json); not replaced",
-                    target.string()));
+  if (fs::exists(target) &&
+      !(fs::is_directory(target) && (fs::is_empty(target) || fs::exists(target / "results.json"))))
+    throw std::invalid_argument(fmt::format(
+        "--out {}: exists and is not an earlier hbm post output (no results.json); not replaced", target.string()));
   ensure_directory(target.parent_path());
   const fs::path tmp = target.parent_path() / fmt::format(".{}.partial-{}", target.filename().string(), getpid());
   std::error_code ec;

@@ -55,8 +55,8 @@ void split_header(const fs::path& p, std::size_t line, std::size_t field, std::s
                   std::string& unit) {
   const auto open = h.rfind('[');
   if (open == std::string_view::npos || h.back() != ']')
-    throw std::invalid_argument(fmt::format("{}:{}: field {} '{}': header needs 'name [unit]'", p.string(), line,
-                                            field, h));
+    throw std::invalid_argument(
+        fmt::format("{}:{}: field {} '{}': header needs 'name [unit]'", p.string(), line, field, h));
   name = std::string(trim(h.substr(0, open)));
   unit = std::string(trim(h.substr(open + 1, h.size() - open - 2)));
   if (name.empty())
@@ -94,7 +94,8 @@ RecordedData read_csv(const fs::path& path) {
     if (fields == 0) {  // header row
       fields = f.size();
       if (fields < 2)
-        throw std::invalid_argument(fmt::format("{}:{}: header needs time and at least one channel", path.string(), line));
+        throw std::invalid_argument(
+            fmt::format("{}:{}: header needs time and at least one channel", path.string(), line));
       for (std::size_t k = 0; k < fields; ++k) {
         std::string name, unit;
         split_header(path, line, k + 1, f[k], name, unit);
@@ -102,11 +103,12 @@ RecordedData read_csv(const fs::path& path) {
         try {
           u = parse_unit(unit);
         } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(fmt::format("{}:{}: field {} '{}': {}", path.string(), line, k + 1, f[k], e.what()));
+          throw std::invalid_argument(
+              fmt::format("{}:{}: field {} '{}': {}", path.string(), line, k + 1, f[k], e.what()));
         }
         if (k == 0 && u.quantity != Quantity::time)
-          throw std::invalid_argument(
-              fmt::format("{}:{}: field 1 '{}': the first column must be time (unit s or ms)", path.string(), line, f[0]));
+          throw std::invalid_argument(fmt::format("{}:{}: field 1 '{}': the first column must be time (unit s or ms)",
+                                                  path.string(), line, f[0]));
         if (k > 0) d.channels.push_back({name, u.quantity, {}, {}, 0});
         scale.push_back(u.factor);
       }
@@ -119,9 +121,12 @@ RecordedData read_csv(const fs::path& path) {
     for (std::size_t k = 0; k < fields; ++k) {
       double v = 0;
       if (!parse_double(f[k], v))
-        throw std::invalid_argument(fmt::format("{}:{}: field {} '{}' is not a number", path.string(), line, k + 1, f[k]));
-      if (k == 0) t = v * scale[0];
-      else d.channels[k - 1].y.push_back(v * scale[k]);
+        throw std::invalid_argument(
+            fmt::format("{}:{}: field {} '{}' is not a number", path.string(), line, k + 1, f[k]));
+      if (k == 0)
+        t = v * scale[0];
+      else
+        d.channels[k - 1].y.push_back(v * scale[k]);
     }
     for (Channel& c : d.channels)
       if (c.t.size() < c.y.size()) c.t.push_back(t);
@@ -171,9 +176,9 @@ MmeHeader parse_mme(const fs::path& p, const std::vector<std::string>& lines, bo
     }
     const auto colon = l.find(':');
     if (colon == std::string_view::npos)
-      throw std::invalid_argument(fmt::format("{}:{}: '{}' is neither 'Key :value' nor a number", p.string(), i + 1, l));
-    h.values.emplace(std::string(trim(l.substr(0, colon))),
-                     std::pair{std::string(trim(l.substr(colon + 1))), i + 1});
+      throw std::invalid_argument(
+          fmt::format("{}:{}: '{}' is neither 'Key :value' nor a number", p.string(), i + 1, l));
+    h.values.emplace(std::string(trim(l.substr(0, colon))), std::pair{std::string(trim(l.substr(colon + 1))), i + 1});
   }
   return h;
 }
@@ -185,8 +190,8 @@ Channel read_mme_channel(const fs::path& p) {
   const double dt = h.number("Sampling interval");
   const double n_declared = h.number("Number of samples");
   if (!(dt > 0))
-    throw std::invalid_argument(fmt::format("{}:{}: 'Sampling interval' must be > 0", p.string(),
-                                            h.need("Sampling interval").second));
+    throw std::invalid_argument(
+        fmt::format("{}:{}: 'Sampling interval' must be > 0", p.string(), h.need("Sampling interval").second));
   const auto& [unit_text, unit_line] = h.need("Unit");
   Unit u;
   try {
@@ -245,8 +250,8 @@ RecordedData read_iso_mme(const fs::path& path) {
   for (long i = 1; i <= static_cast<long>(n); ++i) {
     const fs::path f = dir / "Channel" / fmt::format("{}.{:03d}", mme.stem().string(), i);
     if (!fs::exists(f))
-      throw std::invalid_argument(fmt::format("{}: channel {} of {} is missing ({})", chn.string(), i,
-                                              static_cast<long>(n), f.string()));
+      throw std::invalid_argument(
+          fmt::format("{}: channel {} of {} is missing ({})", chn.string(), i, static_cast<long>(n), f.string()));
     d.channels.push_back(read_mme_channel(f));
   }
   return d;

@@ -14,23 +14,34 @@ std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
 }
 
-constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                    "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 /// At most ~2 points per pixel column: the first, min, max and last of each bucket, in order.
 void decimate(const PlotSeries& s, std::size_t columns, std::vector<double>& x, std::vector<double>& y) {
   const std::size_t n = std::min(s.x.size(), s.y.size());
   if (n <= 4 * columns) {
-    x.assign(s.x.begin(), s.x.begin() + static_cast<long>(n)), y.assign(s.y.begin(), s.y.begin() + static_cast<long>(n));
+    x.assign(s.x.begin(), s.x.begin() + static_cast<long>(n)),
+        y.assign(s.y.begin(), s.y.begin() + static_cast<long>(n));
     return;
   }
   const std::size_t per = n / columns + 1;
@@ -97,26 +108,28 @@ std::string render_svg(const PlotSpec& plot) {
   const auto xt = nice_ticks(x0, x1), yt = nice_ticks(y0, y1);
   const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1, ys = yt.size() > 1 ? yt[1] - yt[0] : 1;
   for (double v : xt) {
-    o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#e0e0e0\"/>\n", X(v), mt,
-                     mt + ph);
+    o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#e0e0e0\"/>\n", X(v),
+                     mt, mt + ph);
     o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", X(v), mt + ph + 16,
                      tick_label(v, xs));
   }
   for (double v : yt) {
-    o += fmt::format("<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\" stroke=\"#e0e0e0\"/>\n", Y(v), ml,
-                     ml + pw);
+    o += fmt::format("<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\" stroke=\"#e0e0e0\"/>\n", Y(v),
+                     ml, ml + pw);
     o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", ml - 6, Y(v) + 4,
                      tick_label(v, ys));
   }
-  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", ml, mt, pw, ph);
+  o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", ml, mt, pw,
+                   ph);
   o += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, H - 12,
                    escape(plot.x_label));
   o += fmt::format("<text transform=\"translate(16 {}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n", mt + ph / 2,
                    escape(plot.y_label));
   // curves, clipped to the plot area
-  o += fmt::format("<clipPath id=\"clip-{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" height=\"{4}\"/></clipPath>\n"
-                   "<g clip-path=\"url(#clip-{0})\">\n",
-                   escape(plot.id), ml, mt, pw, ph);
+  o += fmt::format(
+      "<clipPath id=\"clip-{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" height=\"{4}\"/></clipPath>\n"
+      "<g clip-path=\"url(#clip-{0})\">\n",
+      escape(plot.id), ml, mt, pw, ph);
   std::size_t run_index = 0;
   std::vector<std::string> legend_style;
   for (const auto& s : plot.series) {
@@ -137,19 +150,22 @@ std::string render_svg(const PlotSpec& plot) {
   }
   for (double m : plot.markers)
     if (std::isfinite(m))
-      o += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" stroke=\"#2ca02c\" "
-                       "stroke-dasharray=\"4 4\"/>\n",
-                       X(m), mt, mt + ph);
+      o += fmt::format(
+          "<line x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" stroke=\"#2ca02c\" "
+          "stroke-dasharray=\"4 4\"/>\n",
+          X(m), mt, mt + ph);
   o += "</g>\n";
   // legend, top right inside the plot, as wide as its longest label (about 6.6 px a character at 12 px)
   std::size_t longest = 0;
   for (const auto& s : plot.series) longest = std::max(longest, s.label.size());
-  const double lw = std::min(pw - 12, 52 + 6.6 * static_cast<double>(longest)), lh = 18.0 * static_cast<double>(plot.series.size()) + 8;
+  const double lw = std::min(pw - 12, 52 + 6.6 * static_cast<double>(longest)),
+               lh = 18.0 * static_cast<double>(plot.series.size()) + 8;
   if (!plot.series.empty()) {
     const double lx = ml + pw - lw - 6, ly = mt + 6;
-    o += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.85\" "
-                     "stroke=\"#999999\"/>\n",
-                     lx, ly, lw, lh);
+    o += fmt::format(
+        "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.85\" "
+        "stroke=\"#999999\"/>\n",
+        lx, ly, lw, lh);
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
       const double yy = ly + 16 + 18.0 * static_cast<double>(i);
       o += fmt::format("<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" {}/>\n", lx + 8, yy - 4, lx + 36, yy - 4,

@@ -10,8 +10,19 @@ namespace hbm::post {
 
 /// A physical quantity: what a channel measures, so that its SI unit and its default report unit are known.
 enum class Quantity {
-  time, length, velocity, acceleration, force, moment, pressure, volume, angular_velocity, mass,
-  mass_flow, temperature, dimensionless
+  time,
+  length,
+  velocity,
+  acceleration,
+  force,
+  moment,
+  pressure,
+  volume,
+  angular_velocity,
+  mass,
+  mass_flow,
+  temperature,
+  dimensionless
 };
 
 /// The SI unit name of a quantity ("m/s^2", "N", ...).

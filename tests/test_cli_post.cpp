@@ -65,17 +65,20 @@ std::string pulse_deck() {
   s << "*PART\nhead\n         1         1         1\n*PART\nbody\n         2         1         2\n"
     << "*SECTION_SOLID\n         1         1\n*MAT_ELASTIC\n         1    1.0E-6       4.0       0.3\n"
     << "*MAT_RIGID\n         2    1.0E-6       4.0       0.3\n\n\n*NODE\n";
-  const double c[8][3] = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {0, 0, 10}, {10, 0, 10}, {10, 10, 10}, {0, 10, 10}};
+  const double c[8][3] = {{0, 0, 0},  {10, 0, 0},  {10, 10, 0},  {0, 10, 0},
+                          {0, 0, 10}, {10, 0, 10}, {10, 10, 10}, {0, 10, 10}};
   for (int b = 0; b < 2; ++b)
     for (int i = 0; i < 8; ++i) {
       std::snprintf(l, sizeof l, "%8d%16.4f%16.4f%16.4f\n", 20 * b + i + 1, c[i][0], c[i][1] + 50 * b, c[i][2]);
       s << l;
     }
-  s << "      11          0.0000        200.0000          0.0000\n      12        100.0000        200.0000          0.0000\n"
+  s << "      11          0.0000        200.0000          0.0000\n      12        100.0000        200.0000          "
+       "0.0000\n"
     << "      13          0.0000        300.0000          0.0000\n";
   s << "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n"
     << "       2       2      21      22      23      24      25      26      27      28\n";
-  s << "*ELEMENT_MASS\n       1      11             1.0\n       2      12             1.0\n       3      13             1.0\n";
+  s << "*ELEMENT_MASS\n       1      11             1.0\n       2      12             1.0\n       3      13            "
+       " 1.0\n";
   const double g_mm_ms2 = kG * 1e-3;
   s << "*DEFINE_CURVE\n         1\n";
   for (int i = 0; i <= 400; ++i) {  // 0.1 ms points
@@ -229,12 +232,13 @@ TEST(CliPost, CriteriaOfAPrescribedPulseRunMatchTheirClosedForms) {
   EXPECT_NEAR(peak["corridor_fraction"].get<double>(), 1.0, 1e-12);
   EXPECT_GT(peak["iso18571"]["total"].get<double>(), 0.999);
   EXPECT_EQ(peak["iso18571"]["grade"], "excellent");
-  std::printf("measured: peak %.6f g at %.5f s, HIC15 %.4f (closed %.4f), HIC36 %.4f (closed %.4f), clip %.4f (closed "
-              "%.4f), deflection %.5f mm, VC %.6f (closed %.6f) at %.5f s, body %.5f g, ISO 18571 %.5f\n",
-              peak["value"].get<double>(), peak["time_s"][0].get<double>(), h15["value"].get<double>(), hic15,
-              result(j, "head_hic36")["value"].get<double>(), hic36, result(j, "head_clip")["value"].get<double>(),
-              clip, def["value"].get<double>(), v["value"].get<double>(), vc, v["time_s"][0].get<double>(),
-              result(j, "body_ay")["value"].get<double>(), peak["iso18571"]["total"].get<double>());
+  std::printf(
+      "measured: peak %.6f g at %.5f s, HIC15 %.4f (closed %.4f), HIC36 %.4f (closed %.4f), clip %.4f (closed "
+      "%.4f), deflection %.5f mm, VC %.6f (closed %.6f) at %.5f s, body %.5f g, ISO 18571 %.5f\n",
+      peak["value"].get<double>(), peak["time_s"][0].get<double>(), h15["value"].get<double>(), hic15,
+      result(j, "head_hic36")["value"].get<double>(), hic36, result(j, "head_clip")["value"].get<double>(), clip,
+      def["value"].get<double>(), v["value"].get<double>(), vc, v["time_s"][0].get<double>(),
+      result(j, "body_ay")["value"].get<double>(), peak["iso18571"]["total"].get<double>());
 
   // One plot per criterion, each inline in report.html and as a file.
   const std::string html = slurp(out / "report.html");
@@ -279,8 +283,8 @@ TEST(CliPost, BadInputIsNamedAndLeavesNoReport) {
     write(d / "bad.json", config);
     const fs::path out = d / "bad_out";
     fs::remove_all(out);
-    const Result r = run("post " + (d / "run1").string() + " --config " + (d / "bad.json").string() + " --out " +
-                         out.string());
+    const Result r =
+        run("post " + (d / "run1").string() + " --config " + (d / "bad.json").string() + " --out " + out.string());
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(out));
@@ -293,11 +297,13 @@ TEST(CliPost, BadInputIsNamedAndLeavesNoReport) {
                      ": node 999 is not in /nodout/ids (there: 13, 11, 12)");
   expect_refused(R"({"criteria": [{"criterion": "peak", "channel": {"source": "airbag", "id": 1}}]})",
                  "history.h5 has no /abstat (the deck has no control-volume airbags)");
-  expect_refused(R"({"criteria": [{"criterion": "hic99", )" + node + "}]}", "criteria[0].criterion: unknown criterion 'hic99'");
+  expect_refused(R"({"criteria": [{"criterion": "hic99", )" + node + "}]}",
+                 "criteria[0].criterion: unknown criterion 'hic99'");
   // A malformed test CSV: file, line and field.
   write(d / "broken.csv", "time [s], head [g]\n0.0, 1\n0.0001, 1..5\n");
-  expect_refused(R"({"criteria": [{"criterion": "peak", "test": {"file": "broken.csv", "channel": "head"}, )" + node + "}]}",
-                 (d / "broken.csv").string() + ":3: field 2 '1..5' is not a number");
+  expect_refused(
+      R"({"criteria": [{"criterion": "peak", "test": {"file": "broken.csv", "channel": "head"}, )" + node + "}]}",
+      (d / "broken.csv").string() + ":3: field 2 '1..5' is not a number");
   // An existing folder that is not an earlier post output is not replaced.
   fs::create_directories(d / "keep");
   write(d / "keep" / "mine.txt", "x");

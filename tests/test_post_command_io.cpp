@@ -56,11 +56,13 @@ double chest_mm(int i) { return 12.5 * (1 - std::cos(0.1 * i)); }
 /// ISO-MME layout (from memory of ISO/TS 13499; docs/user-guide.md): NAME.mme, Channel/NAME.chn, Channel/NAME.001...
 fs::path write_iso_mme(const fs::path& root, const std::string& samples_line_override = "") {
   const fs::path dir = root / "T001";
-  write(dir / "T001.mme", "Data format edition number  :1.6\nLaboratory name             :hbm tests\n"
-                          "Laboratory test ref. number :T001\nNumber of test objects      :1\n");
-  write(dir / "Channel" / "T001.chn", "Instrumentation standard    :ISO 6487\nNumber of channels          :2\n"
-                                      "Name of channel 001         :11HEAD0000H3ACXA / Head acceleration X\n"
-                                      "Name of channel 002         :11CHST0000H3DSXC / Chest deflection X\n");
+  write(dir / "T001.mme",
+        "Data format edition number  :1.6\nLaboratory name             :hbm tests\n"
+        "Laboratory test ref. number :T001\nNumber of test objects      :1\n");
+  write(dir / "Channel" / "T001.chn",
+        "Instrumentation standard    :ISO 6487\nNumber of channels          :2\n"
+        "Name of channel 001         :11HEAD0000H3ACXA / Head acceleration X\n"
+        "Name of channel 002         :11CHST0000H3DSXC / Chest deflection X\n");
   auto channel = [&](const std::string& code, const std::string& unit, double (*f)(int), const std::string& n) {
     std::string s = "Name of the channel         :" + code + "\nChannel code                :" + code +
                     "\nUnit                        :" + unit + "\nChannel frequency class     :1000\n" +
@@ -141,9 +143,7 @@ TEST(PostInput, MalformedIsoMmeIsNamedByFileLineAndKey) {
   EXPECT_EQ(error_of([&] { read_iso_mme(dir / "T001"); }),
             ch.string() + ":5: 'Number of samples' value 'forty' is not a number");
   write_iso_mme(dir);
-  {
-    std::ofstream(ch, std::ios::app) << "1.5e\n";
-  }
+  { std::ofstream(ch, std::ios::app) << "1.5e\n"; }
   EXPECT_EQ(error_of([&] { read_iso_mme(dir / "T001"); }),
             ch.string() + fmt::format(":{}: sample '1.5e' is not a number", 9 + kSamples));
   write_iso_mme(dir);
@@ -156,18 +156,27 @@ TEST(PostInput, ConfigRefusesUnknownCriteriaAndKeysByName) {
   const fs::path p = "post.json";
   auto cfg = [&](const std::string& crit) { return "{\"criteria\": [" + crit + "]}"; };
   const std::string chan = R"("channel": {"source": "node", "id": 1, "quantity": "acceleration"})";
-  EXPECT_NE(error_of([&] { parse_post_config(cfg(R"({"criterion": "hic99", )" + chan + "}"), p); })
-                .find("post.json: criteria[0].criterion: unknown criterion 'hic99' (known: peak, max, min, hic15"),
+  EXPECT_NE(error_of([&] {
+              parse_post_config(cfg(R"({"criterion": "hic99", )" + chan + "}"), p);
+            }).find("post.json: criteria[0].criterion: unknown criterion 'hic99' (known: peak, max, min, hic15"),
             std::string::npos);
-  EXPECT_EQ(error_of([&] { parse_post_config(cfg(R"({"criterion": "hic15", "cfc": 1000, "chanel": {}, )" + chan + "}"), p); }),
+  EXPECT_EQ(error_of([&] {
+              parse_post_config(cfg(R"({"criterion": "hic15", "cfc": 1000, "chanel": {}, )" + chan + "}"), p);
+            }),
             "post.json: criteria[0].chanel: unknown key");
-  EXPECT_EQ(error_of([&] { parse_post_config(cfg(R"({"criterion": "peak", "channel": {"source": "node", "id": 1, "colour": 3}})"), p); }),
+  EXPECT_EQ(error_of([&] {
+              parse_post_config(cfg(R"({"criterion": "peak", "channel": {"source": "node", "id": 1, "colour": 3}})"),
+                                p);
+            }),
             "post.json: criteria[0].channel.colour: unknown key");
   EXPECT_EQ(error_of([&] { parse_post_config(cfg(R"({"criterion": "peak", "cfc": 100, )" + chan + "}"), p); }),
             "post.json: criteria[0].cfc: must be 60, 180, 600, 1000, 0 or \"none\"");
-  EXPECT_EQ(error_of([&] { parse_post_config(cfg(R"({"criterion": "nij", "channels": {"fx": {"source": "joint", "id": 1}}})"), p); }),
+  EXPECT_EQ(error_of([&] {
+              parse_post_config(cfg(R"({"criterion": "nij", "channels": {"fx": {"source": "joint", "id": 1}}})"), p);
+            }),
             "post.json: criteria[0].channels.fz: missing");
-  EXPECT_NE(error_of([&] { parse_post_config("{\"criteria\": [", p); }).find("post.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(error_of([&] { parse_post_config("{\"criteria\": [", p); }).find("post.json: not valid JSON"),
+            std::string::npos);
   const PostConfig ok = parse_post_config(
       cfg(R"({"name": "head", "criterion": "hic15", "cfc": 1000, "irv": {"table": "3yo", "key": "HIC"}, )" + chan +
           R"(, "test": {"file": "t.csv", "channel": "a"}})"),
@@ -220,10 +229,25 @@ TEST(PostInput, EverySourceReadsItsHistoryGroup) {
         for (hsize_t i = 0; i < items; ++i) v.push_back(100.0 * r + 10.0 * i + 1);
       h5::write_dataset(g, name, h5::f64(), std::vector<hsize_t>{3, items}, v.data(), dir);
     };
-    { auto g = group("rbdout", "ids", {5, 7}); vec(g.get(), "acceleration", 2); }
-    { auto g = group("rcforc", "ids", {1, 2}); vec(g.get(), "slave_force", 2); vec(g.get(), "master_force", 2); }
-    { auto g = group("jntforc", "ids", {3}); vec(g.get(), "force", 1); vec(g.get(), "moment", 1); }
-    { auto g = group("abstat", "ids", {1, 2}); scal(g.get(), "pressure", 2); scal(g.get(), "volume", 2); }
+    {
+      auto g = group("rbdout", "ids", {5, 7});
+      vec(g.get(), "acceleration", 2);
+    }
+    {
+      auto g = group("rcforc", "ids", {1, 2});
+      vec(g.get(), "slave_force", 2);
+      vec(g.get(), "master_force", 2);
+    }
+    {
+      auto g = group("jntforc", "ids", {3});
+      vec(g.get(), "force", 1);
+      vec(g.get(), "moment", 1);
+    }
+    {
+      auto g = group("abstat", "ids", {1, 2});
+      scal(g.get(), "pressure", 2);
+      scal(g.get(), "volume", 2);
+    }
     {
       auto g = group("sbtout", "belt_ids", {11, 12});
       scal(g.get(), "belt_force", 2);
@@ -252,13 +276,22 @@ TEST(PostInput, EverySourceReadsItsHistoryGroup) {
   c = read({"retractor", {4}, "pullout", "", "slave"});  // mm -> m
   EXPECT_DOUBLE_EQ(c.y[1], 0.101);
   // What is not there is named.
-  EXPECT_EQ(error_of([&] { read({"belt", {13}, "force", "", "slave"}); }),
+  EXPECT_EQ(error_of([&] {
+              read({"belt", {13}, "force", "", "slave"});
+            }),
             fmt::format("run {}: belt 13 is not in /sbtout/belt_ids (there: 11, 12)", dir.string()));
-  EXPECT_EQ(error_of([&] { read({"node", {1}, "acceleration", "", "slave"}); }),
+  EXPECT_EQ(error_of([&] {
+              read({"node", {1}, "acceleration", "", "slave"});
+            }),
             fmt::format("run {}: history.h5 has no /nodout (the deck has no *DATABASE_HISTORY_NODE)", dir.string()));
-  EXPECT_EQ(error_of([&] { read({"airbag", {1}, "colour", "", "slave"}); }),
-            "channel.quantity: airbag has no 'colour' (known: pressure, volume, temperature, gas_mass, inflow, outflow)");
-  EXPECT_NE(error_of([&] { read({"slipring", {1}, "slip", "", "slave"}); }).find("slipring 1 is not in /sbtout/slipring_ids (the run has none)"),
+  EXPECT_EQ(
+      error_of([&] {
+        read({"airbag", {1}, "colour", "", "slave"});
+      }),
+      "channel.quantity: airbag has no 'colour' (known: pressure, volume, temperature, gas_mass, inflow, outflow)");
+  EXPECT_NE(error_of([&] {
+              read({"slipring", {1}, "slip", "", "slave"});
+            }).find("slipring 1 is not in /sbtout/slipring_ids (the run has none)"),
             std::string::npos);
   fs::remove_all(dir);
 }
@@ -270,7 +303,8 @@ TEST(PostEvaluate, NijBricAndTableIrvOnRecordedChannels) {
   // intercepts 6806 N, 135 N·m), Fx = 0: NTE = 1/2 + 1/2 = 1. ωx = 33.125 rad/s = ωxC/2
   // (average critical values), ωy = ωz = 0: BrIC = 0.5. Deflection 17 mm = 0.5 x 34 mm.
   std::string csv = "time [ms], fx [kN], fz [kN], my [kNmm], wx [rad/s], wy [rad/s], wz [rad/s], d [mm]\n";
-  for (int i = 0; i <= 30; ++i) csv += fmt::format("{}, 0, 3.403, -67.5, 33.125, 0, 0, {}\n", 0.1 * i, i == 15 ? 17.0 : 1.0);
+  for (int i = 0; i <= 30; ++i)
+    csv += fmt::format("{}, 0, 3.403, -67.5, 33.125, 0, 0, {}\n", 0.1 * i, i == 15 ? 17.0 : 1.0);
   write(dir / "neck.csv", csv);
   auto ch = [](const char* n) { return fmt::format(R"({{"source": "file", "file": "neck.csv", "name": "{}"}})", n); };
   const std::string json = fmt::format(
@@ -292,8 +326,11 @@ TEST(PostEvaluate, NijBricAndTableIrvOnRecordedChannels) {
   EXPECT_NEAR(*r[2].rirv, 0.5, 1e-12);  // 0.017 m / 0.034 m
   // A criterion on the wrong quantity is refused by name.
   const PostConfig bad = parse_post_config(
-      fmt::format(R"({{"criteria": [{{"name": "h", "criterion": "hic15", "channel": {}}}]}})", ch("fz")), dir / "p.json");
-  EXPECT_EQ(error_of([&] { evaluate(bad, {{dir, "rec"}}); }),
+      fmt::format(R"({{"criteria": [{{"name": "h", "criterion": "hic15", "channel": {}}}]}})", ch("fz")),
+      dir / "p.json");
+  EXPECT_EQ(error_of([&] {
+              evaluate(bad, {{dir, "rec"}});
+            }),
             "criteria[0] (h): hic15 needs a channel of acceleration; 'fz' is force");
   fs::remove_all(dir);
 }
@@ -314,8 +351,8 @@ TEST(PostPlot, TicksAndSvgStructure) {
   EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
   EXPECT_NE(svg.find("head &lt;a&gt;"), std::string::npos);
   EXPECT_NE(svg.find(">time [ms]</text>"), std::string::npos);
-  EXPECT_NE(svg.find("stroke-dasharray=\"6 3\""), std::string::npos);  // the test curve
-  EXPECT_NE(svg.find("stroke=\"#2ca02c\" stroke-dasharray=\"4 4\""), std::string::npos);  // the marker
+  EXPECT_NE(svg.find("stroke-dasharray=\"6 3\""), std::string::npos);                               // the test curve
+  EXPECT_NE(svg.find("stroke=\"#2ca02c\" stroke-dasharray=\"4 4\""), std::string::npos);            // the marker
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '<') - std::count(svg.begin(), svg.end(), '>'), 0);  // tags closed
 }
 
