@@ -98,6 +98,34 @@ std::string render_svg(const PlotSpec& plot) {
   auto X = [&](double x) { return ml + (x - x0) / (x1 - x0) * pw; };
   auto Y = [&](double y) { return mt + (y1 - y) / (y1 - y0) * ph; };
 
+  // Legend inside the plot, as wide as its longest label (about 6.6 px a character at 12 px), in
+  // the corner that covers no curve point (top right first); when every corner covers some, the
+  // y axis is raised so that the curves pass below a top-right legend.
+  std::size_t longest = 0;
+  for (const auto& s : plot.series) longest = std::max(longest, s.label.size());
+  const double lw = std::min(pw - 12, 52 + 6.6 * static_cast<double>(longest)),
+               lh = 18.0 * static_cast<double>(plot.series.size()) + 8;
+  const double corners[4][2] = {
+      {ml + pw - lw - 6, mt + 6}, {ml + 6, mt + 6}, {ml + pw - lw - 6, mt + ph - lh - 6}, {ml + 6, mt + ph - lh - 6}};
+  std::size_t corner = 0;
+  if (!plot.series.empty()) {
+    std::size_t best_count = std::numeric_limits<std::size_t>::max();
+    for (std::size_t k = 0; k < 4 && best_count > 0; ++k) {
+      std::size_t count = 0;
+      for (const auto& s : plot.series)
+        for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+          const double px = X(s.x[i]), py = Y(s.y[i]);
+          count += px >= corners[k][0] && px <= corners[k][0] + lw && py >= corners[k][1] && py <= corners[k][1] + lh;
+        }
+      if (count < best_count) corner = k, best_count = count;
+    }
+    if (best_count > 0) {
+      const double f = (lh + 12) / ph;
+      if (f < 0.6) y1 += f / (1 - f) * (y1 - y0);
+      corner = 0;
+    }
+  }
+
   std::string o = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n",
@@ -155,13 +183,8 @@ std::string render_svg(const PlotSpec& plot) {
           "stroke-dasharray=\"4 4\"/>\n",
           X(m), mt, mt + ph);
   o += "</g>\n";
-  // legend, top right inside the plot, as wide as its longest label (about 6.6 px a character at 12 px)
-  std::size_t longest = 0;
-  for (const auto& s : plot.series) longest = std::max(longest, s.label.size());
-  const double lw = std::min(pw - 12, 52 + 6.6 * static_cast<double>(longest)),
-               lh = 18.0 * static_cast<double>(plot.series.size()) + 8;
   if (!plot.series.empty()) {
-    const double lx = ml + pw - lw - 6, ly = mt + 6;
+    const double lx = corners[corner][0], ly = corners[corner][1];
     o += fmt::format(
         "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"white\" fill-opacity=\"0.85\" "
         "stroke=\"#999999\"/>\n",

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -105,7 +106,9 @@ fs::path temp_root() { return fs::temp_directory_path() / ("hbm_cli_post_" + std
 
 /// Removes the run folder after the last test.
 struct Cleanup : ::testing::Environment {
-  void TearDown() override { fs::remove_all(temp_root()); }
+  void TearDown() override {
+    if (!std::getenv("HBM_KEEP_TEST_OUTPUT")) fs::remove_all(temp_root());
+  }
 };
 [[maybe_unused]] ::testing::Environment* const kCleanup = ::testing::AddGlobalTestEnvironment(new Cleanup);
 
