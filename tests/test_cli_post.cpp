@@ -104,7 +104,7 @@ std::string pulse_deck() {
 
 fs::path temp_root() { return fs::temp_directory_path() / ("hbm_cli_post_" + std::to_string(getpid())); }
 
-/// Removes the run folder after the last test.
+/// Removes the run folder after the last test (kept when HBM_KEEP_TEST_OUTPUT is set, to look at the report).
 struct Cleanup : ::testing::Environment {
   void TearDown() override {
     if (!std::getenv("HBM_KEEP_TEST_OUTPUT")) fs::remove_all(temp_root());
