@@ -189,13 +189,20 @@ RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, c
 
   RawSignal r;
   const double tf = units.factor(Quantity::time);
-  r.t = h.read<double>(group + "/time");
+  r.t = h.read<double>(fmt::format("{}/time", group));
   for (double& x : r.t) x *= tf;
-  const std::size_t rows = r.t.size();
+  // A run killed during a flush may leave a group's datasets with different row counts
+  // (docs/hdf5-schema.md, "When a run is killed"): the shortest is used.
+  std::size_t rows = r.t.size();
+  auto common_rows = [&](const std::vector<hsize_t>& dims) {
+    rows = std::min(rows, dims.empty() ? std::size_t{0} : static_cast<std::size_t>(dims[0]));
+    r.t.resize(rows);
+  };
 
   if (spec.source == "node_pair") {  // distance change |a(0) - b(0)| - |a(t) - b(t)| (compression > 0)
     std::vector<hsize_t> dims;
     const auto x = h.read<double>("nodout/coordinates", &dims);
+    common_rows(dims);
     std::vector<Vec3> a(rows), b(rows);
     const std::size_t ia = index_of(h, group, "ids", spec.ids[0], "node");
     const std::size_t ib = index_of(h, group, "ids", spec.ids[1], "node");
@@ -226,14 +233,12 @@ RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, c
   if (spec.source == "contact") {
     if (spec.side != "slave" && spec.side != "master")
       throw std::invalid_argument(fmt::format("channel.side: '{}' (slave or master)", spec.side));
-    dataset = spec.side + "_force";
+    dataset = fmt::format("{}_force", spec.side);
   }
   const std::size_t col = index_of(h, group, std::string(st->ids), spec.ids[0], spec.source);
   std::vector<hsize_t> dims;
   const auto data = h.read<double>(fmt::format("{}/{}", group, dataset), &dims);
-  if (dims.empty() || dims[0] < rows)
-    throw std::invalid_argument(
-        fmt::format("run {}: /{}/{} has fewer rows than /{}/time", h.run(), group, dataset, group));
+  common_rows(dims);
   r.quantity = e->q;
   const double f = units.factor(e->q);
   if (!e->vector) {

@@ -35,7 +35,8 @@ std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string o = "\"";
   for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
+  o += '"';
+  return o;
 }
 
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string("nan"); }
@@ -172,10 +173,10 @@ std::size_t write_post_outputs(const fs::path& out_in, const std::vector<RunRef>
         if (p.stem == file_stem(r.index, config.criteria[r.index].name)) plot = fmt::format("plots/{}.svg", p.stem);
       j["results"].push_back(result_json(r, plot));
     }
-    for (const PlotFile& p : plots) write_text(tmp / "plots" / (p.stem + ".svg"), p.svg);
+    for (const PlotFile& p : plots) write_text(tmp / "plots" / fmt::format("{}.svg", p.stem), p.svg);
     write_text(tmp / "results.csv", results_csv(results));
     write_text(tmp / "report.html", report_html(runs, config, results, plots));
-    write_text(tmp / "results.json", j.dump(2) + "\n");  // last: its presence marks a whole output
+    write_text(tmp / "results.json", fmt::format("{}\n", j.dump(2)));  // last: its presence marks a whole output
     if (fs::exists(target)) fs::remove_all(target);
     fs::rename(tmp, target);
     return plots.size();

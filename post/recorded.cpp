@@ -239,7 +239,7 @@ RecordedData read_iso_mme(const fs::path& path) {
     dir = path.parent_path();
   }
   parse_mme(mme, read_lines(mme), false);  // the test header: checked for form only
-  const fs::path chn = dir / "Channel" / (mme.stem().string() + ".chn");
+  const fs::path chn = dir / "Channel" / fmt::format("{}.chn", mme.stem().string());
   if (!fs::exists(chn)) throw std::invalid_argument(fmt::format("{}: missing (ISO-MME channel list)", chn.string()));
   const MmeHeader list = parse_mme(chn, read_lines(chn), false);
   const double n = list.number("Number of channels");
