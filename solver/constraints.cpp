@@ -27,7 +27,7 @@ void Constraints::hold_rotations(double* w) const {
 }
 
 double Constraints::apply(double t_n, double dt_center, double dt_prev, double dt_next, const double* x0,
-                          const double* mass, const double* accel, double* x, double* v, double* fext) {
+                          const double* mass, double* accel, double* x, double* v, double* fext) {
   // SPC DOFs go back to their stored x^n exactly (x - dt v would differ from
   // it by round-off, and a fixed node would creep).
   if (spc_x_.empty()) {
@@ -42,6 +42,7 @@ double Constraints::apply(double t_n, double dt_center, double dt_prev, double d
       const std::size_t k = 3 * static_cast<std::size_t>(n) + i;
       x[k] = spc_x_[3 * s + i];
       v[k] = 0.0;
+      accel[k] = 0.0;
       fext[k] = 0.0;  // a load on a fixed DOF does no work
     }
   }
@@ -91,6 +92,7 @@ double Constraints::apply(double t_n, double dt_center, double dt_prev, double d
     book_load(v_new);
     v[k] = v_new;
     x[k] = xn + dt_next * v_new;
+    if (dt_center > 0.0) accel[k] = (v_new - v_old) / dt_center;  // the motion's a^n (sensors and output see it)
   }
   // A prescribed motion may move an SPC DOF; it stays where it was left.
   if (!motion_.empty())

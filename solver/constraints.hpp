@@ -22,9 +22,11 @@ class Constraints {
   /// the DOFs that were held before this call (the nodal update books the
   /// work of the others): their work over the constrained motion is added
   /// (none for SPC DOFs, which do not move) and they are cleared. Returns the
-  /// work done by the reactions and those forces.
+  /// work done by the reactions and those forces. accel holds the unconstrained
+  /// a^n = f/m on entry; constrained DOFs get the acceleration of their motion
+  /// (0 for an SPC, (v^{n+1/2} - v^{n-1/2}) / dt for a prescribed one).
   double apply(double t_n, double dt_center, double dt_prev, double dt_next, const double* x0, const double* mass,
-               const double* accel, double* x, double* v, double* fext);
+               double* accel, double* x, double* v, double* fext);
 
   /// Per node, the held DOF bits (null when nothing is constrained); valid
   /// until the next apply.

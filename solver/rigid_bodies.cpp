@@ -523,6 +523,9 @@ double RigidBodies::update(double t_n, double dtc, double dt_prev, double dt, co
         fixed_rot.push_back({e, wk});
       }
     }
+    // The body's a^n is that of its motion: F / M where free, the constraint's where held or prescribed.
+    if (dtc > 0.0)
+      for (int k = 0; k < 3; ++k) b.accel[k] = (vel[k] - v_old[k]) / dtc;
     const Vec3 L_old = b.momentum;
     Vec3 L{};
     for (int k = 0; k < 3; ++k) L[k] = L_old[k] + dtc * M[k];

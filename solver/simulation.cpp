@@ -518,13 +518,15 @@ void Simulation::integer_time_kinematics_nodes(std::vector<double>& v, std::vect
   const std::size_t n = num_nodes();
   v.resize(3 * n);
   a.resize(3 * n);
-  // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}, with constrained directions held.
+  // v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}; a constrained direction shows its motion's
+  // acceleration a^n (0 when fixed, the prescribed one otherwise: Constraints::apply).
   const double half = 0.5 * (cycle_ == 0 ? 0.0 : dt_prev_);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t held = constraints_.empty() ? 0 : constraints_.held(i);
     for (int k = 0; k < 3; ++k) {
       const std::size_t j = 3 * i + k;
-      const double acc = (mass_[i] > 0.0 && !(held & (1u << k))) ? f_[j] / mass_[i] : 0.0;
+      const bool fixed = held & (1u << k);
+      const double acc = fixed ? (accel_.empty() ? 0.0 : accel_[j]) : mass_[i] > 0.0 ? f_[j] / mass_[i] : 0.0;
       a[j] = acc;
       v[j] = v_[j] + half * acc;
     }

@@ -390,6 +390,47 @@ TEST(RigidBody, GlobalMassDampingActsOnTheBody) {
   EXPECT_NEAR((sim.energies().kinetic + sim.energies().damping) / sim.energies().initial, 1.0, 1e-3);
 }
 
+TEST(RigidBody, PrescribedMotionShowsItsAcceleration) {
+  // *BOUNDARY_PRESCRIBED_MOTION_RIGID velocity v_x = 2 t (a sled pulse of 2 units): the body's
+  // acceleration (and its nodes' in the output) is the prescribed 2, not F / M = 0. Before
+  // stop 21 the output showed F / M, so a prescribed sled had no acceleration in /rbdout,
+  // /nodout or a belt acceleration sensor.
+  Model m = rigid_box(1, 1, 1, 0.2, 0.2, 0.2, 1000.0);
+  PrescribedMotionRigid p;
+  p.part_index = 0, p.dof = 1, p.vad = 0, p.curve_index = test::add_curve(m, {0.0, 1.0}, {0.0, 2.0});
+  m.rigid.prescribed.push_back(p);
+  m.control.dt_init = 1e-3;
+  m.control.end_time = 0.1;
+  Simulation sim(m);
+  while (!sim.finished()) sim.step();
+  std::vector<double> v, a;
+  sim.integer_time_kinematics(v, a);
+  // A linear velocity curve sampled at half steps: its difference quotient is 2 to round-off.
+  EXPECT_NEAR(sim.rigid_bodies().body(0).accel[0], 2.0, 1e-9);
+  EXPECT_NEAR(a[0], 2.0, 1e-9);
+  EXPECT_NEAR(a[1], 0.0, 1e-12);
+}
+
+TEST(RigidBody, PrescribedNodeShowsItsAcceleration) {
+  // The same on a deformable node: *BOUNDARY_PRESCRIBED_MOTION_NODE velocity 3 t along y on a
+  // free node (the other DOFs free too): a_y = 3 in the output, a_x = a_z = 0.
+  Model m;
+  m.files = {"<test>"};
+  const int n = test::add_node(m, 0, 0, 0);
+  m.nodal_masses.push_back({1, n, 1.0, {}});
+  PrescribedMotion pm;
+  pm.node = n, pm.dof = 2, pm.curve_index = test::add_curve(m, {0.0, 1.0}, {0.0, 3.0});
+  m.prescribed.push_back(pm);
+  m.control.dt_init = 1e-3;
+  m.control.end_time = 0.05;
+  Simulation sim(m);
+  while (!sim.finished()) sim.step();
+  std::vector<double> v, a;
+  sim.integer_time_kinematics(v, a);
+  EXPECT_NEAR(a[3 * n + 1], 3.0, 1e-9);  // round-off of the half-step difference quotient
+  EXPECT_NEAR(a[3 * n], 0.0, 1e-12);
+}
+
 TEST(RigidBody, SpotweldHoldsThenFailsAtItsNormalStrength) {
   // Two 1 kg nodes welded 1 mm apart along x, pulled apart by ramped loads F = 100 t (N):
   // the weld carries F in tension and fails when F reaches SN = 5 N, at t = 0.05 s.
