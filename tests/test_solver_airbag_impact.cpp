@@ -131,12 +131,23 @@ TEST(AirbagSolver, RigidImpactorEnergyLedger) {
   while (sim.time() < kT1 + 1e-9 && !sim.finished()) sim.step();
   const Snapshot a = snapshot(sim);
   const double damping_t1 = a.damping;
-  double vz_max = -kV0, p_max = 0.0;
+  double vz_max = -kV0, p_max = 0.0, impulse = 0.0, f_peak = 0.0;
+  const double vz1 = sim.rigid_bodies().body(0).velocity[2];
   while (!sim.finished()) {
+    // The bag's force on the plate as /rcforc reports it (the master side's resultant), times the step.
+    const double fz = sim.contacts().master_force()[2], t0 = sim.time();
     sim.step();
+    impulse += fz * (sim.time() - t0);
+    f_peak = std::max(f_peak, fz);
     vz_max = std::max(vz_max, sim.rigid_bodies().body(0).velocity[2]);
     p_max = std::max(p_max, sim.airbags().state(0).pressure);
   }
+  // The contact force is the only force on the plate: its impulse is the plate's momentum change.
+  const double dp = sim.rigid_bodies().body(0).mass * (sim.rigid_bodies().body(0).velocity[2] - vz1);
+  std::printf("rcforc: peak bag force on the plate %.4g kN, impulse %.6g vs momentum change %.6g kg mm/ms\n", f_peak, impulse,
+              dp);
+  // 1 %: the force of cycle n acts over the centred interval in the update and over the next step here.
+  EXPECT_NEAR(impulse / dp, 1.0, 0.01);
   const Snapshot b = snapshot(sim);
   const double lost = a.ke_imp - b.ke_imp;
   const double gas = b.gas - a.gas, fabric = b.fabric - a.fabric, contact = b.contact - a.contact;
