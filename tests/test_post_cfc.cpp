@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "post/cfc_filter.hpp"
+#include "error_of.hpp"
 
 namespace hbm {
 namespace {
@@ -209,15 +210,7 @@ TEST(PostCfc, ResampleUniformIsLinearInterpolation) {
   EXPECT_NEAR(v.y[4], 1 - (0.002 - 0.001) / 0.0025, 1e-12);
 }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 TEST(PostCfc, BadInputIsNamed) {
   const std::vector<double> x(100, 1.0);

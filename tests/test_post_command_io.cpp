@@ -20,6 +20,7 @@
 #include "post/post_eval.hpp"
 #include "post/recorded.hpp"
 #include "post/svg_plot.hpp"
+#include "error_of.hpp"
 
 namespace hbm::post {
 namespace {
@@ -38,15 +39,7 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // Two channels at 10 kHz from t = -1 ms: head acceleration x in g and chest deflection in mm.
 constexpr int kSamples = 40;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "post/injury_criteria.hpp"
+#include "error_of.hpp"
 
 namespace hbm {
 namespace {
@@ -24,15 +25,7 @@ std::vector<double> axis(std::size_t n, double dt) {
   return t;
 }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 TEST(PostCriteria, Resultant) {
   const std::vector<double> x{3, 0, -1}, y{4, 0, 2}, z{12, 5, -2};

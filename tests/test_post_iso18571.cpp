@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "post/iso18571.hpp"
+#include "error_of.hpp"
 
 namespace hbm {
 namespace {
@@ -49,15 +50,7 @@ void print(const char* what, const Iso18571Result& r) {
               what, r.total, r.corridor, r.phase, r.magnitude, r.slope, r.shift, r.eps_mag, r.eps_slope);
 }
 
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 TEST(PostIso18571, IdenticalCurvesScoreOne) {
   const auto T = curve();

@@ -32,6 +32,28 @@ double force(const Simulation& sim, int e) {
   return b->force(k);
 }
 
+/// Pulls `node` along the in-plane unit vector d (z held) at v, prescribed
+/// velocity components ramped over 5 ms so the belt's undamped modes are not excited.
+void pull_along(Model& m, int node, const double d[3], double v) {
+  m.spcs.push_back({node, kDofZ, {}});
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      m.spcs.push_back({node, static_cast<std::uint8_t>(k == 0 ? kDofX : kDofY), {}});
+      continue;
+    }
+    PrescribedMotion pm;
+    pm.node = node, pm.dof = k + 1, pm.curve_index = test::add_curve(m, {0.0, 5.0, 1e6}, {0.0, v * d[k], v * d[k]});
+    m.prescribed.push_back(pm);
+  }
+}
+
+/// Slipring 1 between belt elements e1, e2 at `ring` with friction mu.
+void add_ring(Model& m, int e1, int e2, int ring, double mu) {
+  BeltSlipring s;
+  s.id = 1, s.element1 = e1, s.element2 = e2, s.node = ring, s.fc = mu;
+  m.belts.sliprings.push_back(s);
+}
+
 /// A belt over a fixed ring node at the origin: strand 1 of n elements along
 /// +x to a held anchor, strand 2 of n elements leaving the ring at `angle`
 /// from strand 1's direction reversed... i.e. the wrap angle is `wrap`.
@@ -69,21 +91,8 @@ RingRig ring_rig(double wrap, double mu, double v, int n, double h) {
   }
   test::hold(m, s1[n]);
   for (int i = 1; i < n; ++i) m.spcs.push_back({s1[i], kDofZ, {}}), m.spcs.push_back({s2[i], kDofZ, {}});
-  // Pull strand 2's end along d2: prescribed velocity components (x and y).
-  m.spcs.push_back({s2[n], kDofZ, {}});
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(d2[k]) < 1e-12) {
-      m.spcs.push_back({s2[n], static_cast<std::uint8_t>(k == 0 ? kDofX : kDofY), {}});
-      continue;
-    }
-    PrescribedMotion pm;
-    // ramped over 5 ms: the belt's undamped eigenmodes are not excited
-    pm.node = s2[n], pm.dof = k + 1, pm.curve_index = test::add_curve(m, {0.0, 5.0, 1e6}, {0.0, v * d2[k], v * d2[k]});
-    m.prescribed.push_back(pm);
-  }
-  BeltSlipring s;
-  s.id = 1, s.element1 = r.ring_el1, s.element2 = r.ring_el2, s.node = ring, s.fc = mu;
-  m.belts.sliprings.push_back(s);
+  pull_along(m, s2[n], d2, v);
+  add_ring(m, r.ring_el1, r.ring_el2, ring, mu);
   return r;
 }
 
@@ -164,19 +173,8 @@ PassRig pass_rig(double wrap, double mu, double v, int n1, int n2, double h, dou
   for (int i = 1; i < n2; ++i) m.spcs.push_back({s2[i], kDofZ, {}});
   // F1 along +x on strand 1's end, ramped with the pull over 5 ms.
   m.nodal_loads.push_back({s1[n1], 1, test::add_curve(m, {0.0, 5.0, 1e6}, {0.0, F1, F1}), 1.0, {}});
-  m.spcs.push_back({s2[n2], kDofZ, {}});
-  for (int k = 0; k < 2; ++k) {
-    if (std::abs(d2[k]) < 1e-12) {
-      m.spcs.push_back({s2[n2], static_cast<std::uint8_t>(k == 0 ? kDofX : kDofY), {}});
-      continue;
-    }
-    PrescribedMotion pm;
-    pm.node = s2[n2], pm.dof = k + 1, pm.curve_index = test::add_curve(m, {0.0, 5.0, 1e6}, {0.0, v * d2[k], v * d2[k]});
-    m.prescribed.push_back(pm);
-  }
-  BeltSlipring s;
-  s.id = 1, s.element1 = ring_el1, s.element2 = ring_el2, s.node = ring, s.fc = mu;
-  m.belts.sliprings.push_back(s);
+  pull_along(m, s2[n2], d2, v);
+  add_ring(m, ring_el1, ring_el2, ring, mu);
   return r;
 }
 
