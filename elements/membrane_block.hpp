@@ -59,7 +59,7 @@ struct PointRule {
 
 /// Jacobian J = [x_xi x_eta; y_xi y_eta] at point p of the in-plane coordinates x, y.
 template <int NP>
-inline void jacobian(const PointRule<NP>& r, int p, const double* x, const double* y, double J[4]) {
+[[gnu::always_inline]] inline void jacobian(const PointRule<NP>& r, int p, const double* x, const double* y, double J[4]) {
   J[0] = J[1] = J[2] = J[3] = 0.0;
   for (int I = 0; I < 4; ++I) {
     J[0] += r.dxi[p][I] * x[I], J[1] += r.deta[p][I] * x[I];
@@ -69,7 +69,7 @@ inline void jacobian(const PointRule<NP>& r, int p, const double* x, const doubl
 
 /// Gradients B1_I = dN_I/dx, B2_I = dN_I/dy at point p and the weighted area w det J.
 template <int NP>
-inline double gradients(const PointRule<NP>& r, int p, const double* x, const double* y, double* b1, double* b2) {
+[[gnu::always_inline]] inline double gradients(const PointRule<NP>& r, int p, const double* x, const double* y, double* b1, double* b2) {
   double J[4];
   jacobian(r, p, x, y, J);
   const double det = J[0] * J[3] - J[1] * J[2];
@@ -83,14 +83,14 @@ inline double gradients(const PointRule<NP>& r, int p, const double* x, const do
 
 /// Tensor (xx, yy, xy) from the frame (e1, e2) to the material axes at angle theta (c, s) and back.
 template <class T>
-inline void to_material(T c, T s, const T in[3], T out[3]) {
+[[gnu::always_inline]] inline void to_material(T c, T s, const T in[3], T out[3]) {
   const T cc = c * c, ss = s * s, cs = c * s;
   out[0] = cc * in[0] + ss * in[1] + 2.0 * cs * in[2];
   out[1] = ss * in[0] + cc * in[1] - 2.0 * cs * in[2];
   out[2] = cs * (in[1] - in[0]) + (cc - ss) * in[2];
 }
 template <class T>
-inline void from_material(T c, T s, const T in[3], T out[3]) {
+[[gnu::always_inline]] inline void from_material(T c, T s, const T in[3], T out[3]) {
   to_material(c, -s, in, out);
 }
 

@@ -126,7 +126,7 @@ inline constexpr double kHourglassVector[4] = {1.0, -1.0, 1.0, -1.0};  // h
 /// side 1-2 along the normal); g is then unspecified. With T = Lanes: false
 /// when any lane is degenerate.
 template <class T>
-inline bool corotational_geometry(const T* X, const T* Y, const T* Z, GeometryT<T>& g) {
+[[gnu::always_inline]] inline bool corotational_geometry(const T* X, const T* Y, const T* Z, GeometryT<T>& g) {
   const T r31[3] = {X[2] - X[0], Y[2] - Y[0], Z[2] - Z[0]};
   const T r42[3] = {X[3] - X[1], Y[3] - Y[1], Z[3] - Z[1]};
   T s3[3] = {r31[1] * r42[2] - r31[2] * r42[1], r31[2] * r42[0] - r31[0] * r42[2],

@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <Eigen/Sparse>
 #include <cmath>
 #include <cstdio>
@@ -91,7 +93,7 @@ double linear_roof_ratio(int elform, int n, double drill_penalty) {
       for (int I = 0; I < 4; ++I) ex[I] = X[nd[I]], ey[I] = Y[nd[I]], ez[I] = Z[nd[I]];
       element_stiffness(elform, ex, ey, ez, p, law, K);
       Geometry g;
-      corotational_geometry(ex, ey, ez, g);
+      if (!corotational_geometry(ex, ey, ez, g)) throw std::runtime_error("degenerate roof element");
       for (int I = 0; I < 4; ++I) F[6 * nd[I] + 2] -= 0.25 * q * g.area;  // self weight, lumped
       for (int r = 0; r < 24; ++r)
         for (int c = 0; c < 24; ++c)
