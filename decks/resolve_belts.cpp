@@ -28,6 +28,32 @@ int index_of(const std::vector<T>& v, int id) {
   return -1;
 }
 
+/// The belt elements stored on a retractor's spool: starting at the retractor
+/// node, each next zero-length element (both nodes at one place, no slack)
+/// that continues the chain away from the retractor's element `outside`.
+std::vector<int> stored_chain(const ModelBelts& b, const std::vector<double>& x, int node, int outside) {
+  const BeltElements& be = b.elements;
+  const auto zero = [&](std::size_t e) {
+    const auto& n = be.nodes[e];
+    for (int k = 0; k < 3; ++k)
+      if (x[3 * static_cast<std::size_t>(n[0]) + k] != x[3 * static_cast<std::size_t>(n[1]) + k]) return false;
+    return be.slen[e] == 0.0 && n[0] != n[1];
+  };
+  std::vector<int> chain;
+  int prev = outside;
+  for (;;) {
+    int next = -1;
+    for (std::size_t e = 0; e < be.size() && next < 0; ++e)
+      if (static_cast<int>(e) != prev && (be.nodes[e][0] == node || be.nodes[e][1] == node) && zero(e) &&
+          std::find(chain.begin(), chain.end(), static_cast<int>(e)) == chain.end())
+        next = static_cast<int>(e);
+    if (next < 0) return chain;
+    chain.push_back(next);
+    node = be.nodes[next][0] == node ? be.nodes[next][1] : be.nodes[next][0];
+    prev = next;
+  }
+}
+
 /// A tabulated curve index, -1 with an error (0 allowed when optional).
 int curve(Resolver& r, int id, SourceLoc loc, const char* kw, const char* field, bool optional) {
   if (id == 0 && optional) return -1;
@@ -122,6 +148,7 @@ void resolve_belts(Resolver& r) {
   }
   // Elements.
   BeltElements& e = b.elements;
+  std::vector<int> zero_length;  // elements with coincident nodes: allowed only on a retractor's spool
   std::map<int, int> by_id;
   auto is_belt_part = [&](int pi) {
     for (const auto& bp : b.parts)
@@ -145,10 +172,7 @@ void resolve_belts(Resolver& r) {
     if (const int a = e.nodes[k][0], c = e.nodes[k][1]; a >= 0 && c >= 0) {
       const double* x = m.coordinates.data();
       const double dx = x[3 * c] - x[3 * a], dy = x[3 * c + 1] - x[3 * a + 1], dz = x[3 * c + 2] - x[3 * a + 2];
-      if (dx * dx + dy * dy + dz * dz == 0.0)
-        r.error(e.loc[k], kElem, "n2",
-                fmt::format("element {} has coincident nodes (zero length): belt elements stored inside a retractor "
-                            "are not supported (elements are not passed through retractors or sliprings)", e.id[k]));
+      if (dx * dx + dy * dy + dz * dz == 0.0) zero_length.push_back(static_cast<int>(k));  // stored on a spool, checked below
     }
     if (e.sbrid[k] != 0 && index_of(b.retractors, e.sbrid[k]) < 0)
       r.error(e.loc[k], kElem, "sbrid", fmt::format("retractor {} is not defined", e.sbrid[k]));
@@ -202,6 +226,17 @@ void resolve_belts(Resolver& r) {
     rt.unload_curve = curve(r, rt.ulcid, rt.loc, kRet, "ulcid", true);
     check_monotonic(r, rt.load_curve, rt.loc, kRet, "llcid");
     check_monotonic(r, rt.unload_curve, rt.loc, kRet, "ulcid");
+    if (rt.lfed > 0.0 && rt.element >= 0 && rt.node >= 0) rt.stored = stored_chain(b, r.m.coordinates, rt.node, rt.element);
+  }
+  // A zero-length element must be stored on a retractor's spool (a chain from its node, LFED > 0).
+  for (const int k : zero_length) {
+    bool stored = false;
+    for (const BeltRetractor& rt : b.retractors) stored = stored || std::find(rt.stored.begin(), rt.stored.end(), k) != rt.stored.end();
+    if (!stored)
+      r.error(e.loc[k], kElem, "n2",
+              fmt::format("element {} has coincident nodes (zero length) and is not stored on a retractor: a stored "
+                          "element is in a chain of zero-length elements from the node of a retractor with LFED > 0",
+                          e.id[k]));
   }
   // Sliprings.
   for (std::size_t i = 0; i < b.sliprings.size(); ++i) {

@@ -71,6 +71,9 @@ class SeatbeltBlock final : public StructuralBlock {
 
   /// Initial slack SLEN per element (before initialize).
   void set_slack(std::vector<double> slack) { slack_ = std::move(slack); }
+  /// Elements stored on a retractor's spool (before initialize): > 0 the fed
+  /// length LFED, which is also the belt their mass comes from; 0: not stored.
+  void set_stored(std::vector<double> lfed) { stored_ = std::move(lfed); }
 
   void initialize(const double* x0) override {
     for (int e = 0; e < size(); ++e) {
@@ -78,7 +81,16 @@ class SeatbeltBlock final : public StructuralBlock {
       l0_[e] = length_[e] + slack_[e];
     }
     mass_l0_ = l0_;
+    for (std::size_t e = 0; e < stored_.size(); ++e)
+      if (stored_[e] > 0.0) deleted[e] = 1, mass_l0_[e] = l0_[e] = stored_[e];
   }
+
+  /// A stored element fed off the spool (false) or wound back onto it (true).
+  void set_stored_state(int e, bool stored) {
+    deleted[e] = stored ? 1 : 0;
+    force_[e] = 0.0, eps_max_[e] = 0.0, shift_[e] = 0.0;
+  }
+  bool stored(int e) const { return deleted[e] != 0; }
 
   void add_mass(const double*, double* mass, double*) const override {
     for (int e = 0; e < size(); ++e) {
@@ -100,6 +112,7 @@ class SeatbeltBlock final : public StructuralBlock {
     double dt_min = 1e300;
     int dt_elem = -1;
     for (int e = begin; e < end; ++e) {
+      if (deleted[e]) continue;  // stored on a retractor's spool
       const std::size_t p = 3 * static_cast<std::size_t>(conn[2 * e]), q = 3 * static_cast<std::size_t>(conn[2 * e + 1]);
       const double d[3] = {nodes.x[q] - nodes.x[p], nodes.x[q + 1] - nodes.x[p + 1], nodes.x[q + 2] - nodes.x[p + 2]};
       const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -177,7 +190,7 @@ class SeatbeltBlock final : public StructuralBlock {
 
   BeltCurve load_, unload_;
   double mpul_, lmin_, smax_ = 0.0;
-  std::vector<double> slack_, l0_, mass_l0_, eps_max_, shift_, force_, length_, inv_meff_;
+  std::vector<double> slack_, stored_, l0_, mass_l0_, eps_max_, shift_, force_, length_, inv_meff_;
 };
 
 }  // namespace hbm

@@ -58,6 +58,7 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
     Retractor rt;
     rt.def = r, rt.el = ref(r.element, r.node);
     rt.load = belt_curve(m, r.load_curve), rt.unload = belt_curve(m, r.unload_curve);
+    rt.stored = r.stored;
     // No sensor: locked from the start (the force follows LLCID from t = 0).
     if (r.sensors.empty()) rt.locked = true, rt.lock_time = 0.0;
     retractors_.push_back(std::move(rt));
@@ -131,7 +132,7 @@ void Belts::update(double time, double dt, double* x, double* v, const double* a
   if (empty()) return;
   update_sensors(time, x, accel);
   update_pretensioners(time);
-  for (Retractor& r : retractors_) update_retractor(r, time, dt, x);
+  for (Retractor& r : retractors_) update_retractor(r, time, dt, x, v);
   for (Ring& s : rings_) update_ring(s, time, dt, x, v);
 }
 
@@ -189,7 +190,7 @@ void Belts::update_pretensioners(double time) {
   }
 }
 
-void Belts::update_retractor(Retractor& r, double time, double dt, const double* x) {
+void Belts::update_retractor(Retractor& r, double time, double dt, double* x, double* v) {
   SeatbeltBlock& b = *r.el.block;
   const int e = r.el.local;
   const double l = length(r.el, x), l0 = b.unstretched(e);
@@ -267,6 +268,80 @@ void Belts::update_retractor(Retractor& r, double time, double dt, const double*
   r.pullout += d;
   r.rate = dt > 0.0 ? d / dt : 0.0;
   r.force = T(d);
+  // LFED: the spool feeds its stored elements one at a time and winds them back.
+  if (r.def.lfed > 0.0) {
+    if (l0 + d >= r.def.lfed + lmin) feed(r, x, v);
+    else if (l0 + d <= lmin * (1.0 + 1e-12) && !r.fed.empty()) wind_in(r, x, v);
+  }
+}
+
+void Belts::renode(int e, int from, int to) {
+  for (int& n : nodes_[e]) n = n == from ? to : n;
+  auto& a = node_elements_[from];
+  a.erase(std::remove(a.begin(), a.end(), e), a.end());
+  node_elements_[to].push_back(e);
+}
+
+bool Belts::feed(Retractor& r, double* x, double* v) {
+  // A = (P, R) outside, stored E1 = (R, N1), E2 = (N1, N2): N1 comes out onto A at A's strain;
+  // A = (P, N1) keeps LFED, E1 = (N1, R) takes the rest and is the retractor's element, E2 = (R, N2).
+  if (r.stored.size() < 2) return false;  // the last stored element is the belt's end on the spool
+  const int R = r.def.node, eA = r.el.block->element_index[r.el.local], e1 = r.stored[0], e2 = r.stored[1];
+  const int P = nodes_[eA][1 - r.el.ring_end], N1 = nodes_[e1][0] == R ? nodes_[e1][1] : nodes_[e1][0];
+  if (pinned_.count(N1)) return false;
+  SeatbeltBlock &bA = *elements_[eA].first, &b1 = *elements_[e1].first;
+  const int kA = elements_[eA].second, k1 = elements_[e1].second;
+  const double l0A = bA.unstretched(kA), lA = distance(x, P, R);
+  if (!(lA > 0.0)) return false;
+  const double s = (l0A - r.def.lfed) / l0A;  // the fraction of A from R that becomes E1
+  double* xn = x + 3 * static_cast<std::size_t>(N1);
+  double* vn = v + 3 * static_cast<std::size_t>(N1);
+  const double *xr = x + 3 * static_cast<std::size_t>(R), *xp = x + 3 * static_cast<std::size_t>(P);
+  const double* vp = v + 3 * static_cast<std::size_t>(P);
+  double xf[3], vf[3];
+  // N1 is belt that has left the spool: it moves with the strand, as P does (not with the
+  // geometric point at its place on A, whose velocity would be s v_P).
+  for (int k = 0; k < 3; ++k) xf[k] = xr[k] + s * (xp[k] - xr[k]), vf[k] = vp[k];
+  if (const auto it = spc_.find(N1); it != spc_.end())  // a held DOF must not move
+    for (int k = 0; k < 3; ++k)
+      if ((it->second >> k & 1u) && (std::abs(xf[k] - xn[k]) > 1e-9 * lA || vf[k] != vn[k])) return false;
+  for (int k = 0; k < 3; ++k) xn[k] = xf[k], vn[k] = vf[k];
+  renode(eA, R, N1);
+  renode(e2, N1, R);
+  b1.set_stored_state(k1, false);
+  bA.set_unstretched(kA, r.def.lfed);
+  b1.set_unstretched(k1, l0A - r.def.lfed);
+  for (const int e : {eA, e1, e2}) elements_[e].first->reconnect(elements_[e].second, nodes_[e][0], nodes_[e][1], x, mass_);
+  r.stored.erase(r.stored.begin());
+  r.fed.push_back(eA);
+  r.el = ref_of(e1, R);
+  return true;
+}
+
+bool Belts::wind_in(Retractor& r, double* x, double* v) {
+  // The reverse of feed: E1 = (N1, R) at LMIN goes back onto the spool with N1 at R; A = (P, N1)
+  // becomes (P, R) with E1's length added, the stored E2 = (R, N2) becomes (N1, N2) again.
+  const int R = r.def.node, e1 = r.el.block->element_index[r.el.local], eA = r.fed.back();
+  const int N1 = nodes_[e1][1 - r.el.ring_end];
+  SeatbeltBlock &bA = *elements_[eA].first, &b1 = *elements_[e1].first;
+  const int kA = elements_[eA].second, k1 = elements_[e1].second;
+  if (!r.stored.empty()) renode(r.stored[0], R, N1);
+  renode(eA, N1, R);
+  bA.set_unstretched(kA, bA.unstretched(kA) + b1.unstretched(k1));
+  b1.set_unstretched(k1, r.def.lfed);
+  b1.set_stored_state(k1, true);
+  for (int k = 0; k < 3; ++k)
+    x[3 * static_cast<std::size_t>(N1) + k] = x[3 * static_cast<std::size_t>(R) + k],
+    v[3 * static_cast<std::size_t>(N1) + k] = v[3 * static_cast<std::size_t>(R) + k];
+  elements_[eA].first->reconnect(kA, nodes_[eA][0], nodes_[eA][1], x, mass_);
+  if (!r.stored.empty()) {
+    const int e2 = r.stored[0];
+    elements_[e2].first->reconnect(elements_[e2].second, nodes_[e2][0], nodes_[e2][1], x, mass_);
+  }
+  r.stored.insert(r.stored.begin(), e1);
+  r.fed.pop_back();
+  r.el = ref_of(eA, R);
+  return true;
 }
 
 void Belts::update_ring(Ring& s, double time, double dt, double* x, double* v) {

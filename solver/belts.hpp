@@ -44,6 +44,8 @@ class Belts {
   bool retractor_locked(int r) const { return retractors_[r].locked; }
   double retractor_lock_time(int r) const { return retractors_[r].lock_time; }
   double slipring_slip(int s) const { return rings_[s].slip; }
+  /// Elements fed off retractor r's spool and not wound back (LFED).
+  int retractor_fed(int r) const { return static_cast<int>(retractors_[r].fed.size()); }
   /// Elements passed through slipring s so far.
   int slipring_passes(int s) const { return rings_[s].passes; }
   int pretensioner_state(int p) const { return pretensioners_[p].state; }
@@ -85,6 +87,8 @@ class Belts {
     double lock_pullout = 0.0, p_max = 0.0, shift = 0.0;  ///< locked: curve origin, largest pull-out, unload shift
     double force = 0.0;
     double force_limit = 0.0;  ///< locked: the belt force cap of a type 5/8 pretensioner's LMTFRC (0: none)
+    std::vector<int> stored;   ///< LFED: elements still on the spool, next to come out first (model indices)
+    std::vector<int> fed;      ///< elements fed off the spool before the present one, last fed last
     int pretensioner = -1;    ///< acting pretensioner (index), -1: none
   };
   struct Pretensioner {
@@ -98,11 +102,18 @@ class Belts {
 
   void update_sensors(double time, const double* x, const double* accel);
   void update_pretensioners(double time);
-  void update_retractor(Retractor& r, double time, double dt, const double* x);
+  void update_retractor(Retractor& r, double time, double dt, double* x, double* v);
   void update_ring(Ring& s, double time, double dt, double* x, double* v);
   /// Passes strand `from`'s ring element (at LMIN) through ring s to the other
   /// strand; false (nothing changed) when its far node cannot move.
   bool pass_element(Ring& s, int from, double* x, double* v);
+  /// LFED: the retractor's element has grown to LFED + LMIN: the next stored
+  /// element comes off the spool (false: nothing changed).
+  bool feed(Retractor& r, double* x, double* v);
+  /// The retractor's element has shrunk to LMIN: it goes back onto the spool.
+  bool wind_in(Retractor& r, double* x, double* v);
+  /// Replaces node `from` by `to` in model belt element e (nodes_ and node_elements_).
+  void renode(int e, int from, int to);
   /// The belt element other than `e` at node n (-1: none or more than one).
   int other_element(int n, int e) const;
   Ref ref_of(int e, int node) const;

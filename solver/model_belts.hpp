@@ -74,7 +74,9 @@ struct BeltRetractor {
   double tdel = 0.0, pull = 0.0;     ///< delay after a sensor fires; pull-out between then and locking
   int llcid = 0, ulcid = 0;          ///< force vs pull-out curves as read (LS-DYNA: pull-out vs force)
   int load_curve = -1, unload_curve = -1;
-  double lfed = 0.0;                 ///< fed length (read; element passing is not done, see the theory doc)
+  double lfed = 0.0;                 ///< fed length: each stored element comes off the spool with this length
+  std::vector<int> stored;           ///< LFED > 0: the zero-length belt elements chained from the retractor node
+                                     ///< (stored on the spool), in feed order, into ModelBelts::elements (resolved)
   SourceLoc loc;
 };
 

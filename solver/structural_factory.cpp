@@ -864,6 +864,14 @@ void add_seatbelt_blocks(const Model& m, std::vector<std::unique_ptr<StructuralB
       slack.push_back(be.slen[e]);
     }
     b->set_slack(std::move(slack));
+    // Elements stored on a retractor's spool (LFED): inactive until fed, each with LFED of belt's mass.
+    std::vector<double> stored(elems.size(), 0.0);
+    bool any = false;
+    for (const BeltRetractor& rt : m.belts.retractors)
+      for (const int e : rt.stored)
+        for (std::size_t k = 0; k < elems.size(); ++k)
+          if (elems[k] == e) stored[k] = rt.lfed, any = true;
+    if (any) b->set_stored(std::move(stored));
     b->part_index = pi;
     b->element_index = elems;
     blocks.push_back(std::move(b));

@@ -119,6 +119,19 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbrid", "*ELEMENT_DISCRETE 1")) << test::dump(e);
 }
 
+TEST(DeckBelts, RetractorFindsItsStoredElements) {
+  // LFED 10 (the default deck's retractor): the zero-length elements chained from the retractor
+  // node 1 (nodes 5 and 6 at its place) are stored on its spool, in feed order; element 6 has
+  // length, so the chain ends before it.
+  TempDir d;
+  const std::string nodes = "*NODE\n" + node_line(5, 0, 0, 0) + node_line(6, 0, 0, 0) + node_line(7, -5, 0, 0);
+  const Model m = read_text(d, belt_deck(nodes, "", "", elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") +
+                                                             elem("3", "1", "3", "4", "0", "2.5") + elem("4", "1", "1", "5") +
+                                                             elem("5", "1", "5", "6") + elem("6", "1", "6", "7")));
+  ASSERT_EQ(m.belts.retractors.size(), 1u);
+  EXPECT_EQ(m.belts.retractors[0].stored, (std::vector<int>{3, 4}));
+}
+
 TEST(DeckBelts, PretensionerTypesFiveAndEightWithLimits) {
   TempDir d;
   const Model m = test::read_text(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "5", "1"}) +
@@ -160,9 +173,9 @@ TEST(DeckBelts, BadValuesAndIdsNameTheField) {
   // Negative slack.
   e = errors_of(d, belt_deck("", "", "", elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") + elem("3", "1", "3", "4", "0", "-1.0")));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "slen", "must not be negative")) << test::dump(e);
-  // Zero-length element (an element stored inside a retractor, LS-DYNA style).
-  e = errors_of(d, belt_deck("*NODE\n" + node_line(5, 0, 0, 0) + "*ELEMENT_SEATBELT\n" + elem("6", "1", "1", "5")));
-  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "n2", "coincident nodes")) << test::dump(e);
+  // A zero-length element that is not on a retractor's spool (at the ring node 3, not the retractor node 1).
+  e = errors_of(d, belt_deck("*NODE\n" + node_line(5, 20, 0, 0) + "*ELEMENT_SEATBELT\n" + elem("6", "1", "3", "5")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "n2", "is not stored on a retractor")) << test::dump(e);
   // Sensor type out of range.
   e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_SENSOR\n" + cols({"2", "7"}) + cols({"1.0"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SENSOR", "sbstyp", "SBSTYP 7")) << test::dump(e);

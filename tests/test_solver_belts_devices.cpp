@@ -597,6 +597,110 @@ TEST(SeatbeltPretensioner, LmtpinEndsThePullIn) {
   EXPECT_TRUE(sim.belts().retractor_locked(0));
 }
 
+/// LFED rig: an unlocked retractor (rewind force F0 = 1 kN; its sensor never fires) at the held
+/// node R, the belt R - 10 - 20 - 30 mm (3 elements), and (stored) 5 zero-length elements chained
+/// from R, all their nodes at R; LFED 10 mm, LMIN 1 mm. The belt starts at F0 (its unstretched
+/// lengths h / (1 + F0 / S)); the far end is pulled out 40 mm at 0.5 mm/ms and then back 30 mm.
+struct LfedRig {
+  Model m;
+  int last = -1;
+  std::vector<int> stored_nodes;
+};
+LfedRig lfed_rig(double F0) {
+  constexpr double h = 10.0;
+  LfedRig r;
+  Model& m = r.m;
+  m.files = {"<test>"};
+  const int part = test::add_belt_part(m, kMpul, {0.0, 1.0}, {0.0, kS}, {}, {}, 1.0);
+  const int R = test::add_node(m, 0, 0, 0);
+  test::hold(m, R);
+  int prev = R, first = -1;
+  const double eps0 = F0 / kS;  // pre-tensioned at F0 (a negative slack): the spool starts in equilibrium
+  for (int i = 1; i <= 3; ++i) {
+    const int node = test::add_node(m, i * h, 0, 0);
+    const int e = test::add_belt(m, part, prev, node, -h * eps0 / (1.0 + eps0));
+    if (i == 1) first = e;
+    r.last = e;
+    m.spcs.push_back({node, kDofY | kDofZ, {}});
+    prev = node;
+  }
+  const int end = prev;
+  BeltRetractor rt;
+  prev = R;
+  for (int i = 0; i < 5; ++i) {
+    const int node = test::add_node(m, 0, 0, 0);
+    rt.stored.push_back(test::add_belt(m, part, prev, node));  // the chain, as the reader resolves it
+    m.spcs.push_back({node, kDofY | kDofZ, {}});
+    r.stored_nodes.push_back(node);
+    prev = node;
+  }
+  PrescribedMotion pm;  // 0.5 mm/ms out (ramped over 2 ms) until 81 ms, back at 0.5 mm/ms from 83 ms
+  pm.node = end, pm.dof = 1;
+  pm.curve_index = test::add_curve(m, {0.0, 2.0, 81.0, 83.0, 1e6}, {0.0, 0.5, 0.5, -0.5, -0.5});
+  m.prescribed.push_back(pm);
+  BeltSensor sn;
+  sn.id = 1, sn.type = BeltSensor::Type::time, sn.time = 1e9;
+  m.belts.sensors.push_back(sn);
+  rt.id = 1, rt.node = R, rt.element = first, rt.sensors = {0}, rt.lfed = 10.0;
+  rt.load_curve = test::add_curve(m, {0.0, 1.0}, {F0, F0 + 1.0});
+  m.belts.retractors.push_back(rt);
+  m.control.end_time = 142.0;  // out until 82 ms, then 30 mm back (0.5 mm/ms over 60 ms after the turn)
+  return r;
+}
+
+TEST(SeatbeltRetractor, LfedFeedsItsStoredElementsAndWindsThemBack) {
+  // The spool feeds an element whenever its element reaches LFED + LMIN (at 1, 11, 21, 31 mm of
+  // pull-out: 4; the fifth is the belt's end on the spool) and winds them back at LMIN.
+  constexpr double F0 = 1.0;
+  LfedRig r = lfed_rig(F0);
+  Simulation sim(r.m);
+  const auto active_l0 = [&]() {
+    double l = 0.0;
+    for (int e = 0; e < static_cast<int>(r.m.belts.elements.size()); ++e) {
+      const auto [b, k] = belt_element(sim, e);
+      if (!b->stored(k)) l += b->unstretched(k);
+    }
+    return l;
+  };
+  double p_out = 0.0, l0_out = 0.0, ring_before = 0.0, ring_after = 0.0;
+  int fed_out = -1;
+  bool ordered = true;
+  while (!sim.finished()) {
+    sim.step();
+    // The far element's ringing about F0 before the first feed (the pull's start) and while
+    // paying out with feeds.
+    const double q = std::abs(force(sim, r.last) / F0 - 1.0);
+    if (sim.time() > 0.5 && sim.belts().retractor_fed(0) == 0) ring_before = std::max(ring_before, q);
+    if (sim.time() > 10.0 && sim.time() < 80.0) ring_after = std::max(ring_after, q);
+    if (fed_out < 0 && sim.time() >= 82.0) {
+      p_out = sim.belts().retractor_pullout(0), fed_out = sim.belts().retractor_fed(0), l0_out = active_l0();
+      // Fed nodes lie on the belt in the order they came out, the first fed farthest from R.
+      for (int i = 1; i < fed_out; ++i)
+        ordered = ordered && sim.coordinates()[3 * r.stored_nodes[i - 1]] > sim.coordinates()[3 * r.stored_nodes[i]];
+    }
+  }
+  const double p_back = sim.belts().retractor_pullout(0);
+  const int fed_back = sim.belts().retractor_fed(0);
+  std::printf("[ belts ] LFED: out: pull-out %.5g mm, %d fed, active l0 %.9g (l0 at 0 + p = %.9g); back: pull-out %.5g mm, "
+              "%d fed, active l0 %.9g; far-end ringing max |T/F0 - 1| %.3g before the first feed, %.3g while feeding\n",
+              p_out, fed_out, l0_out, 30.0 / (1.0 + F0 / kS) + p_out, p_back, fed_back, active_l0(), ring_before, ring_after);
+  // 40.25 mm of travel by 82 ms (the 2 ms ramps: 0.5 x 80 + 0.25) as belt at F0 / S (0.05: the ringing).
+  EXPECT_NEAR(p_out, 40.25 / (1.0 + F0 / kS), 0.05);
+  EXPECT_EQ(fed_out, 4);          // at 1, 11, 21, 31 mm; the fifth stays on the spool
+  EXPECT_TRUE(ordered);
+  // Feeding and winding move belt between the spool and the strand, never make or lose any (round-off).
+  const double l0_start = 30.0 / (1.0 + F0 / kS);
+  EXPECT_NEAR(l0_out, l0_start + p_out, 1e-9);
+  EXPECT_NEAR(active_l0(), l0_start + p_back, 1e-9);
+  // Each fed element takes the strain of the element it leaves and its node the strand's velocity:
+  // the feeds add at most 0.1 % of F0 to the pull's own ringing (measured 1.4e-4 against 9.9e-5).
+  EXPECT_LT(ring_after, ring_before + 1e-3);
+  // Back at 10 mm of pull-out: the strand holds 20 + 10 fed + the spool's element in [LMIN, LFED + LMIN].
+  EXPECT_NEAR(p_back, 10.5 / (1.0 + F0 / kS), 0.05);  // 40.25 - 0.25 - 0.5 x 59 mm of travel by 142 ms
+  EXPECT_EQ(fed_back, 1);
+  for (int i = fed_back; i < 5; ++i) EXPECT_EQ(sim.coordinates()[3 * r.stored_nodes[i]], 0.0) << i;  // back on the spool
+}
+
 TEST(SeatbeltRetractor, AccelerationSensorLocksIt) {
   // Type 1 sensor on a free 1 kg node loaded with 2 kN along y from t = 1 ms (a = 2 mm/ms^2):
   // ACC 1.5 held for ATIME 0.5 ms fires at 1.5 ms; TDEL = PULL = 0: the retractor locks then.
