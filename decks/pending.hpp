@@ -168,6 +168,12 @@ struct ElementHistoryRaw {
   Ref ref;
 };
 
+/// Set and part-set ids of a *DATABASE_CROSS_SECTION_*, parallel to Model::output.cross_sections.
+struct CrossSectionRaw {
+  int psid = 0, nsid = 0, hsid = 0, bsid = 0, ssid = 0, tsid = 0, dsid = 0;
+  Ref ref;      ///< the card with the set ids
+};
+
 /// One *DEFINE_TRANSFORMATION operation.
 struct TransformOp {
   enum class Kind : std::uint8_t { scale, translate, rotate } kind = Kind::translate;
@@ -226,6 +232,7 @@ struct Pending {
   std::vector<DampingRaw> damping;
   std::vector<HistoryRaw> history;
   std::vector<ElementHistoryRaw> element_history;
+  std::vector<CrossSectionRaw> cross_sections;
   std::vector<SetRaw> beam_sets, discrete_sets;
   std::vector<Ref> curve_refs, table_refs;
   /// *DEFINE_TABLE_2D curve ids (one per value) by table index, resolved after all curves are read.

@@ -42,6 +42,7 @@ const Registry& Registry::instance() {
     register_load_cards(reg);
     register_initial_cards(reg);
     register_output_cards(reg);
+    register_cross_section_cards(reg);
     register_rigid_cards(reg);
     register_joint_cards(reg);
     register_constraint_cards(reg);

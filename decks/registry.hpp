@@ -64,6 +64,8 @@ void register_boundary_cards(Registry& r);
 void register_load_cards(Registry& r);
 void register_initial_cards(Registry& r);
 void register_output_cards(Registry& r);
+/// *DATABASE_CROSS_SECTION_PLANE/_SET(_ID), *DATABASE_SECFORC (decks/cards_database_sections.cpp).
+void register_cross_section_cards(Registry& r);
 void register_rigid_cards(Registry& r);       ///< decks/cards_rigid.cpp
 void register_joint_cards(Registry& r);       ///< decks/cards_joints.cpp
 void register_constraint_cards(Registry& r);  ///< decks/cards_constraints.cpp

@@ -110,6 +110,7 @@ void resolve(Context& ctx) {
   resolve_boundary_conditions(r);
   resolve_loads_and_initial(r);
   resolve_output(r);
+  resolve_cross_sections(r);
   resolve_rigid(r);
   resolve_functions(r);
   resolve_controllers(r);

@@ -73,6 +73,8 @@ void resolve_nodal_masses(Resolver& r);         ///< *ELEMENT_MASS(_NODE_SET), *
 void resolve_boundary_conditions(Resolver& r);
 void resolve_loads_and_initial(Resolver& r);
 void resolve_output(Resolver& r);
+/// *DATABASE_CROSS_SECTION_*: part sets, node and element sets (decks/resolve_cross_sections.cpp).
+void resolve_cross_sections(Resolver& r);
 void resolve_add_erosion(Resolver& r);
 /// Rigid bodies, joints, constraints (issue 4; decks/resolve_rigid.cpp). Runs last:
 /// it needs parts, sets, curves and coordinate systems resolved.

@@ -309,6 +309,22 @@ struct Control {
   double rotascl = 1.0;  ///< ROTASCL: factor on the shell rotational inertia
 };
 
+/// *DATABASE_CROSS_SECTION_PLANE / _SET, resolved (solver/cross_sections.hpp,
+/// docs/theory/cross-sections.md). A plane section keeps its geometry; the
+/// solver finds the cut elements at t = 0. A set section lists its nodes and
+/// elements (indices into the Model arrays).
+struct CrossSection {
+  int id = 0;
+  bool plane = true;
+  std::vector<int> parts;                ///< plane: part indices of PSID (empty: every part)
+  std::array<double, 3> point{}, normal{};  ///< plane: (XCT, YCT, ZCT) and the unit normal toward (XCH, YCH, ZCH)
+  double radius = 0.0;                   ///< plane: > 0 limits the section to a circle
+  std::array<double, 3> edge{};          ///< plane: unit L edge (XHEV... projected on the plane), with lenl, lenm > 0
+  double lenl = 0.0, lenm = 0.0;         ///< plane: rectangle lengths (0: unbounded)
+  std::vector<int> nodes, solids, shells, beams, discretes;  ///< set: NSID nodes, HSID/SSID/BSID/DSID elements
+  SourceLoc loc;
+};
+
 struct OutputControl {
   double d3plot_dt = 0.0;  ///< *DATABASE_BINARY_D3PLOT DT (0: first and last state only)
   int d3plot_curve = -1;   ///< LCDT: interval vs time
@@ -318,6 +334,8 @@ struct OutputControl {
   std::vector<std::string> history_node_headings;  ///< same length; empty strings when none
   /// *DATABASE_HISTORY_BEAM(_SET) / _DISCRETE(_SET): element indices (Model::beams / discretes), deck order.
   std::vector<int> history_beams, history_discretes;
+  double secforc_dt = 0.0;  ///< *DATABASE_SECFORC DT (0: the glstat interval)
+  std::vector<CrossSection> cross_sections;  ///< deck order
 };
 
 /// A diagnostic the reader wants the user to see (unknown keyword, ignored option).
