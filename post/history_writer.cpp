@@ -88,6 +88,8 @@ constexpr std::array<SeriesField, 7> kAbstatFields{{{"volume", {0, 0}},
                                                    {"outflow", {0, 0}},
                                                    {"density", {0, 0}}}};
 
+constexpr std::array<SeriesField, 3> kSecforcFields{{{"force", {3, 0}}, {"moment", {3, 0}}, {"centroid", {3, 0}}}};
+
 struct Series {
   const char* group = "";
   std::vector<SeriesField> fields;
@@ -159,6 +161,7 @@ struct HistoryWriter::Impl {
   std::vector<GlstatSample> glstat_buffer;
   Series nodout, rbdout, jntforc, rcforc, muscles, controllers, actuators;
   Series abstat;  // created by add_abstat
+  Series secforc;  // created by add_secforc
   SbtoutSeries sbtout;  ///< /sbtout (post/sbtout.hpp), made by enable_sbtout
   bool finished = false;
 
@@ -260,6 +263,19 @@ void HistoryWriter::append_abstat(const AbstatSample& s) {
   impl_->abstat.append(s.time, src, "AbstatSample");
 }
 
+void HistoryWriter::add_secforc(const std::vector<int>& section_ids) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::add_secforc after finish()");
+  if (impl_->secforc.items != 0) throw std::logic_error("HistoryWriter::add_secforc called twice");
+  h5::ErrorSilencer quiet;
+  impl_->secforc.create(impl_->file.get(), "secforc", kSecforcFields, section_ids, impl_->path);
+}
+
+void HistoryWriter::append_secforc(const SecforcSample& s) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::append_secforc after finish()");
+  const double* src[] = {s.force, s.moment, s.centroid};
+  impl_->secforc.append(s.time, src, "SecforcSample");
+}
+
 void HistoryWriter::enable_sbtout(const std::vector<int>& belt_ids, const std::vector<int>& retractor_ids,
                                   const std::vector<int>& slipring_ids, const std::vector<int>& pretensioner_ids) {
   h5::ErrorSilencer quiet;
@@ -291,6 +307,7 @@ void HistoryWriter::Impl::write_buffers() {
   controllers.write(path);
   actuators.write(path);
   abstat.write(path);
+  secforc.write(path);
   sbtout.write(path);
 }
 
@@ -317,6 +334,7 @@ void HistoryWriter::finish() {
   m.controllers.close();
   m.actuators.close();
   m.abstat.close();
+  m.secforc.close();
   m.sbtout.close();
   if (!m.file.reset()) h5::fail("cannot close HDF5 file", m.path);
   m.finished = true;

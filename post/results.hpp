@@ -117,6 +117,17 @@ struct RcforcSample {
   const double* contact_energy = nullptr;
 };
 
+/// One row of /secforc for the S cross sections (global frame, S*3 each): the
+/// force and moment the material on the positive side of the section exerts
+/// on the negative side (docs/theory/cross-sections.md) and the centroid of the
+/// section nodes, about which the moment is taken.
+struct SecforcSample {
+  double time = 0;
+  const double* force = nullptr;
+  const double* moment = nullptr;
+  const double* centroid = nullptr;
+};
+
 /// One row of /muscles for the M muscle elements: muscle length, its rate,
 /// activation and the active, passive and damping force parts (M each).
 struct MusclesSample {
@@ -205,6 +216,9 @@ class HistoryWriter {
   void enable_sbtout(const std::vector<int>& belt_ids, const std::vector<int>& retractor_ids,
                      const std::vector<int>& slipring_ids, const std::vector<int>& pretensioner_ids);
   void append_sbtout(const SbtoutSample& s);
+  /// Creates /secforc for the cross sections with these ids (before the first flush with rows; empty: none).
+  void add_secforc(const std::vector<int>& section_ids);
+  void append_secforc(const SecforcSample& s);
   void flush();
   void finish();
 

@@ -18,6 +18,8 @@ class OutputSchedule {
     return true;
   }
   void start_after(double t0) { next_ = t0 + interval_; }
+  /// Whether due(t) would return true (does not advance).
+  bool would_be_due(double t) const { return interval_ > 0.0 && t + 1e-9 * interval_ >= next_; }
 
  private:
   double interval_;

@@ -13,6 +13,7 @@
 #include "solver/muscle_output.hpp"
 #include "solver/output_schedule.hpp"
 #include "solver/simulation.hpp"
+#include "solver/cross_sections.hpp"
 #include "solver/structural_factory.hpp"
 
 namespace hbm {
@@ -343,6 +344,9 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   const Belts& belts = sim.belts();
   if (!belts.empty())
     history.enable_sbtout(belts.belt_ids(), belts.retractor_ids(), belts.slipring_ids(), belts.pretensioner_ids());
+  // Cross sections: every one, by its id (/secforc, *DATABASE_SECFORC DT or the glstat interval).
+  const CrossSections& sections = sim.cross_sections();
+  if (!sections.empty()) history.add_secforc(sections.ids());
   Snapshot snap(sim, mesh);
 
   const double end = model.control.end_time;
@@ -351,6 +355,13 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
       nodout(model.output.nodout_dt > 0 ? model.output.nodout_dt : glstat_dt);
   OutputSchedule rbdout(model.rigid.rbdout_dt), jntforc(model.rigid.jntforc_dt);
   OutputSchedule rcforc(glstat_dt);  // *DATABASE_RCFORC DT is not read yet: the glstat interval
+  OutputSchedule secforc(model.output.secforc_dt > 0 ? model.output.secforc_dt : glstat_dt);
+  secforc.start_after(0.0);
+  // The element pass records the section forces only on the cycles that write them.
+  auto write_secforc = [&] {
+    if (sections.empty() || sections.time() != sim.time()) return;
+    history.append_secforc({sim.time(), sections.force().data(), sections.moment().data(), sections.centroid().data()});
+  };
   d3plot.start_after(0.0), glstat.start_after(0.0), nodout.start_after(0.0), rbdout.start_after(0.0),
       jntforc.start_after(0.0), rcforc.start_after(0.0);
 
@@ -371,6 +382,7 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   };
   states.write(snap.state());
   write_histories(true, true, true, true, true);
+  write_secforc();
   history.flush();
 
   Progress progress(options.progress, end);
@@ -378,12 +390,19 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
     while (!sim.finished()) {
+      if (!sections.empty()) {
+        const double t_next = sim.time() + sim.next_dt();
+        const long end_cycle = model.control.end_cycle;
+        const bool may_end = t_next >= end * (1.0 - 1e-9) || (end_cycle > 0 && sim.cycle() + 1 >= end_cycle);
+        sim.capture_sections(secforc.would_be_due(t_next) || may_end);
+      }
       sim.step();
       new_contact_notes();
       const bool last = sim.finished();
       const double t = sim.time();
       write_histories(glstat.due(t) || last, nodout.due(t) || last, rbdout.due(t) || last, jntforc.due(t) || last,
                       rcforc.due(t) || last);
+      if ((secforc.due(t) || last)) write_secforc();
       if (d3plot.due(sim.time()) || last) {
         states.write(snap.state());
         history.flush();

@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "solver/block_factory.hpp"
+#include "solver/cross_sections.hpp"
 #include "solver/structural_factory.hpp"
 
 namespace hbm {
@@ -113,6 +114,18 @@ Simulation::Simulation(const Model& model) : model_(model) {
   for (auto& b : structural_) raw.push_back(b.get());
   schedule_ = make_chunk_schedule(raw, static_cast<int>(n), default_chunk_size(num_elements_));
   chunk_results_.resize(schedule_.chunks.size());
+  // *DATABASE_CROSS_SECTION_*: the section elements and nodes (solver/cross_sections.hpp).
+  {
+    std::vector<const ElementBlock*> solid_raw, structural_raw;
+    for (auto& b : blocks_) solid_raw.push_back(b.get());
+    for (auto& b : structural_) structural_raw.push_back(b.get());
+    try {
+      sections_ = std::make_unique<CrossSections>(model, x0_.data(), solid_raw, structural_raw, n, !w_.empty());
+    } catch (const std::invalid_argument& e) {
+      throw SetupError(e.what());
+    }
+    sections_->attach(schedule_);
+  }
 
   setup_devices();
   try {
@@ -309,6 +322,7 @@ void Simulation::evaluate_forces(double dt_taken) {
   ctx.q1 = model_.control.q1;
   ctx.q2 = model_.control.q2;
   for (auto& r : chunk_results_) r = ChunkResult{};
+  const bool capture = capture_sections_ && !sections_->empty();
   // Static split of each colour's (ascending) chunk list: a thread works on
   // the same region of the mesh in every colour and, with node numbering that
   // follows element numbering, on the nodes it moved in the nodal update, so
@@ -329,11 +343,21 @@ void Simulation::evaluate_forces(double dt_taken) {
     for (const auto& color : schedule_.colors) {
 #pragma omp for schedule(static)
       for (std::size_t k = 0; k < color.size(); ++k) {
+        if (capture && sections_->in_chunk(color[k])) continue;
         const Chunk& c = schedule_.chunks[color[k]];
         c.block->compute(c.begin, c.end, ctx, nodes, chunk_results_[color[k]]);
       }
+      // Chunks with section elements at capture cycles: within their colour, so every
+      // node still receives its contributions in the same order.
+      if (capture) {
+#pragma omp single
+        for (std::size_t k = 0; k < color.size(); ++k)
+          if (sections_->in_chunk(color[k]))
+            sections_->compute_chunk(color[k], schedule_.chunks[color[k]], ctx, nodes, chunk_results_[color[k]]);
+      }
     }
   }
+  if (capture) sections_->update(time_, x_.data());
   double dt_min = 1e300;
   for (std::size_t k = 0; k < chunk_results_.size(); ++k) {
     const ChunkResult& r = chunk_results_[k];

@@ -66,6 +66,8 @@ struct ElementStep {
   const char* keyword = "*ELEMENT_SOLID";
 };
 
+class CrossSections;  // solver/cross_sections.hpp
+
 class Simulation {
  public:
   /// Builds element blocks, masses, constraints and loads, applies mass
@@ -128,6 +130,12 @@ class Simulation {
   const Belts& belts() const { return belts_; }
   /// Messages for the user from set-up (fitted material constants and the like).
   const std::vector<std::string>& notes() const { return notes_; }
+  /// *DATABASE_CROSS_SECTION_* (solver/cross_sections.hpp): the section forces of the
+  /// last element pass that captured them (captured at t = 0 and where asked).
+  const CrossSections& cross_sections() const { return *sections_; }
+  /// Whether the next step()'s element pass records the forces of the cut elements
+  /// (the output cycles only: those elements then run one at a time).
+  void capture_sections(bool on) { capture_sections_ = on; }
 
  private:
   void integer_time_kinematics_nodes(std::vector<double>& v, std::vector<double>& a) const;
@@ -179,6 +187,8 @@ class Simulation {
   double added_mass_total_ = 0;
   std::vector<std::pair<int, double>> added_mass_per_part_;
   std::vector<std::string> notes_;
+  std::unique_ptr<CrossSections> sections_;  ///< never null after construction
+  bool capture_sections_ = true;              ///< the initial pass records the section forces of t = 0
 };
 
 }  // namespace hbm
