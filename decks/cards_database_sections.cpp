@@ -84,13 +84,13 @@ void read_plane(Keyword& kw) {
     if (cs.lenm < 0.0) c2.error(4, "LENM must be >= 0"), ok = false;
     refuse_local(c2, 5);
     if (cs.radius == 0.0 && (cs.lenl > 0.0 || cs.lenm > 0.0)) {
-      // L edge: the edge vector's part in the plane.
-      double e[3] = {c2.real(0), c2.real(1), c2.real(2)};
+      // L edge: the edge vector (head XHEV.. minus the tail XCT..), its part in the plane.
+      double e[3] = {c2.real(0) - cs.point[0], c2.real(1) - cs.point[1], c2.real(2) - cs.point[2]};
+      const double e0 = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
       const double en = e[0] * cs.normal[0] + e[1] * cs.normal[1] + e[2] * cs.normal[2];
       for (int k = 0; k < 3; ++k) e[k] -= en * cs.normal[k];
       const double el = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-      if (!(el > 1e-12 * std::max(1.0, std::sqrt(c2.real(0) * c2.real(0) + c2.real(1) * c2.real(1) +
-                                                  c2.real(2) * c2.real(2))))) {
+      if (!(el > 1e-9 * e0)) {
         c2.error(0, "the edge vector (XHEV, YHEV, ZHEV) - (XCT, YCT, ZCT) is zero or along the normal; "
                     "LENL/LENM need an L edge");
         ok = false;

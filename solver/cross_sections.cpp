@@ -139,6 +139,7 @@ CrossSections::CrossSections(const Model& m, const double* x0, const std::vector
     }
     std::sort(elems.begin(), elems.end());
     elems.erase(std::unique(elems.begin(), elems.end()), elems.end());
+    sec.elements = elems.size();
     for (int s : elems) {
       const Slot& sl = slots_[static_cast<std::size_t>(s)];
       const std::int32_t* c = &sl.block->conn[static_cast<std::size_t>(sl.local) * sl.block->npe];

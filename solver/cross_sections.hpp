@@ -57,7 +57,7 @@ class CrossSections {
   const std::vector<double>& moment() const { return moment_; }
   const std::vector<double>& centroid() const { return centroid_; }
   /// Section s: its elements (slots) and nodes, for tests.
-  std::size_t num_elements(std::size_t s) const { return sections_[s].terms.size(); }
+  std::size_t num_elements(std::size_t s) const { return sections_[s].elements; }
   const std::vector<int>& nodes(std::size_t s) const { return sections_[s].nodes; }
 
  private:
@@ -73,6 +73,7 @@ class CrossSections {
   struct Section {
     std::vector<int> nodes;   ///< section nodes (model indices), sorted
     std::vector<Term> terms;  ///< (slot, node position) pairs whose node is a section node
+    std::size_t elements = 0;  ///< section elements
   };
   int slot_of(const ElementBlock* b, int local);
 
