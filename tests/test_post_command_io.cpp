@@ -244,6 +244,11 @@ TEST(PostInput, EverySourceReadsItsHistoryGroup) {
       vec(g.get(), "moment", 1);
     }
     {
+      auto g = group("secforc", "ids", {8, 9});
+      vec(g.get(), "force", 2);
+      vec(g.get(), "moment", 2);
+    }
+    {
       auto g = group("abstat", "ids", {1, 2});
       scal(g.get(), "pressure", 2);
       scal(g.get(), "volume", 2);
@@ -266,6 +271,12 @@ TEST(PostInput, EverySourceReadsItsHistoryGroup) {
   EXPECT_NEAR(c.y[2], 1e3 * std::sqrt(211.0 * 211 + 212 * 212 + 213 * 213), 1e-9);
   c = read({"joint", {3}, "moment", "z", "slave"});  // kN·mm = N·m
   EXPECT_DOUBLE_EQ(c.y[1], 103.0);
+  EXPECT_EQ(c.quantity, Quantity::moment);
+  c = read({"section", {9}, "force", "x", "slave"});  // section 9 (item 1), row 1: 100 + 10 + 1 kN
+  EXPECT_DOUBLE_EQ(c.y[1], 111e3);
+  EXPECT_EQ(c.quantity, Quantity::force);
+  c = read({"section", {8}, "moment", "y", "slave"});  // item 0, row 2: 200 + 2 kN·mm = N·m
+  EXPECT_DOUBLE_EQ(c.y[2], 202.0);
   EXPECT_EQ(c.quantity, Quantity::moment);
   c = read({"airbag", {2}, "pressure", "", "slave"});  // GPa -> Pa
   EXPECT_DOUBLE_EQ(c.y[1], 111e9);
