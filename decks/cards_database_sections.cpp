@@ -76,7 +76,13 @@ void read_plane(Keyword& kw) {
     cs.radius = c1.real(7);
     if (cs.radius < 0.0) c1.error(7, "RADIUS must be >= 0"), ok = false;
     const auto l2 = kw.block.next_card();
-    if (!l2) return kw.missing_card("XHEV YHEV ZHEV LENL LENM ID ITYPE", l1->number);
+    if (!l2) {  // card 2 left out at the end of the keyword: its defaults (unbounded plane, global frame)
+      if (ok) {
+        kw.ctx.model.output.cross_sections.push_back(std::move(cs));
+        kw.ctx.pending.cross_sections.push_back(raw);
+      }
+      return;
+    }
     const Card c2(kw, *l2, kPlane2);
     cs.lenl = c2.real(3);
     cs.lenm = c2.real(4);

@@ -47,6 +47,11 @@ TEST(DeckCrossSections, PlaneSetAndSecforcFields) {
   EXPECT_NEAR(b.edge[0], 1.0, 1e-15);
   EXPECT_DOUBLE_EQ(b.lenl, 0.8);
   EXPECT_DOUBLE_EQ(b.lenm, 0.6);
+  // Card 2 left out at the end of the keyword: its defaults.
+  const Model m2 = read_text(d, base() + "*DATABASE_CROSS_SECTION_PLANE\n" + cols({"0", "0", "0", "0", "0", "0", "-2"}) + "*END\n");
+  ASSERT_EQ(m2.output.cross_sections.size(), 1u);
+  EXPECT_DOUBLE_EQ(m2.output.cross_sections[0].normal[2], -1.0);
+  EXPECT_EQ(m2.output.cross_sections[0].lenl, 0.0);
 }
 
 TEST(DeckCrossSections, BadInputNamedByField) {
