@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -52,8 +53,11 @@ Model bar() {
   return m;
 }
 
-Model strip() {
-  Model m = test::shell_grid(8, 2, kL, kW, 0.002, 2, 2, test::elastic(kRho, kE, kNu), "*MAT_ELASTIC");
+// ELFORM 16 (fully integrated) for the settled strip: with ELFORM 2 its in-plane bending
+// runs through the soft one-point hourglass mode (about 30 rad/s, overdamped here), which
+// has not settled by the end (3e-4 of P left at 0.25 s).
+Model strip(int elform = 16) {
+  Model m = test::shell_grid(8, 2, kL, kW, 0.002, elform, 2, test::elastic(kRho, kE, kNu), "*MAT_ELASTIC");
   test::fix(m, nodes_where(m, [](double x, double, double) { return x < 1e-9; }), 63);  // clamped, rotations too
   return m;
 }
@@ -62,12 +66,30 @@ void run(Simulation& sim) {
   while (!sim.finished()) sim.step();
 }
 
+// The moment about c of loads F_i at nodes n_i, at the current coordinates: the statics of
+// the deformed body (the eccentric load bends the bar, and the lever arm y or z of the load
+// relative to the section nodes' centroid changes by about 1e-4 of itself).
+std::array<double, 3> load_moment(const Simulation& sim, const std::vector<int>& nodes, std::array<double, 3> F,
+                                  const double* c) {
+  std::array<double, 3> M{0, 0, 0};
+  for (int n : nodes) {
+    const double* x = &sim.coordinates()[3 * static_cast<std::size_t>(n)];
+    const double r[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+    M[0] += r[1] * F[2] - r[2] * F[1];
+    M[1] += r[2] * F[0] - r[0] * F[2];
+    M[2] += r[0] * F[1] - r[1] * F[0];
+  }
+  return M;
+}
+
 // Load P on the top edge (z = W) of the end face: F = (P, 0, 0) and, about the
-// centroid of the section nodes (x = 0.05, axis y = z = W/2), M = (0, P W/2, 0).
+// centroid of the section nodes (x = 0.05, axis y = z = W/2), M = (0, P W/2, 0)
+// in the undeformed configuration, load_moment() in the deformed one.
 TEST(CrossSections, HexBarOffsetEndLoad) {
   Model m = bar();
-  const double P = 1e-4;  // strain 2.5e-7: lever arms change by ~1e-7
-  settle(m, nodes_where(m, [](double x, double, double z) { return x > kL - 1e-9 && z > kW - 1e-9; }), 1, P);
+  const double P = 1e-4;  // strain 2.5e-7 axially; the eccentricity bends the bar (load_moment)
+  const auto loaded = nodes_where(m, [](double x, double, double z) { return x > kL - 1e-9 && z > kW - 1e-9; });
+  settle(m, loaded, 1, P);
   m.output.cross_sections = {plane_x(7, 0.045)};
   Simulation sim(m);
   const CrossSections& cs = sim.cross_sections();
@@ -82,14 +104,18 @@ TEST(CrossSections, HexBarOffsetEndLoad) {
               F[0] / P, F[1] / P, F[2] / P, M[0] / (P * kW / 2), M[1] / (P * kW / 2), M[2] / (P * kW / 2), c[0], c[1],
               c[2]);
   EXPECT_DOUBLE_EQ(cs.time(), sim.time());
-  // 1e-4: the residual motion after settling (< 1e-5) with a margin; the arm change is 1e-7.
-  EXPECT_NEAR(F[0], P, 1e-4 * P);
-  EXPECT_NEAR(F[1], 0.0, 1e-4 * P);
-  EXPECT_NEAR(F[2], 0.0, 1e-4 * P);
+  // 1e-5: the residual motion after settling (< 1e-5 of the static values).
+  EXPECT_NEAR(F[0], P, 1e-5 * P);
+  EXPECT_NEAR(F[1], 0.0, 1e-5 * P);
+  EXPECT_NEAR(F[2], 0.0, 1e-5 * P);
   const double M0 = P * kW / 2;
-  EXPECT_NEAR(M[0], 0.0, 1e-4 * M0);
-  EXPECT_NEAR(M[1], M0, 1e-4 * M0);
-  EXPECT_NEAR(M[2], 0.0, 1e-4 * M0);
+  const auto Ms = load_moment(sim, loaded, {P / 3, 0, 0}, c.data());
+  std::printf("hex bar: M_y / statics of the deformed bar = %.9g, / (P W/2) = %.9g\n", M[1] / Ms[1], Ms[1] / M0);
+  EXPECT_NEAR(Ms[1], M0, 1e-3 * M0);  // the deformed lever arm, within 1e-3 of the undeformed one
+  // 1e-5: the residual motion after settling (< 1e-5 of the static values).
+  EXPECT_NEAR(M[0], Ms[0], 1e-5 * M0);
+  EXPECT_NEAR(M[1], Ms[1], 1e-5 * M0);
+  EXPECT_NEAR(M[2], Ms[2], 1e-5 * M0);
   EXPECT_NEAR(c[0], 0.05, 1e-6);
   EXPECT_NEAR(c[1], kW / 2, 1e-6);
   EXPECT_NEAR(c[2], kW / 2, 1e-6);
@@ -102,7 +128,8 @@ TEST(CrossSections, HexBarOffsetEndLoad) {
 TEST(CrossSections, ShellStripCornerLoadPlaneAndSet) {
   Model m = strip();
   const double P = 1e-4;
-  settle(m, nodes_where(m, [](double x, double y, double) { return x > kL - 1e-9 && y > kW - 1e-9; }), 1, P);
+  const auto loaded = nodes_where(m, [](double x, double y, double) { return x > kL - 1e-9 && y > kW - 1e-9; });
+  settle(m, loaded, 1, P);
   CrossSection set;
   set.id = 2;
   set.plane = false;
@@ -121,13 +148,17 @@ TEST(CrossSections, ShellStripCornerLoadPlaneAndSet) {
   const double M0 = P * kW / 2;
   std::printf("shell strip: F = (%.9g, %.3g, %.3g) / P, M = (%.3g, %.3g, %.9g) / (P W/2)\n", F[0] / P, F[1] / P,
               F[2] / P, M[0] / M0, M[1] / M0, M[2] / M0);
-  // As the hex bar: residual motion < 1e-5 of the static values.
-  EXPECT_NEAR(F[0], P, 1e-4 * P);
-  EXPECT_NEAR(F[1], 0.0, 1e-4 * P);
-  EXPECT_NEAR(F[2], 0.0, 1e-4 * P);
-  EXPECT_NEAR(M[0], 0.0, 1e-4 * M0);
-  EXPECT_NEAR(M[1], 0.0, 1e-4 * M0);
-  EXPECT_NEAR(M[2], -M0, 1e-4 * M0);
+  // As the hex bar: 1e-5, the residual motion after settling.
+  EXPECT_NEAR(F[0], P, 1e-5 * P);
+  EXPECT_NEAR(F[1], 0.0, 1e-5 * P);
+  EXPECT_NEAR(F[2], 0.0, 1e-5 * P);
+  const auto Ms = load_moment(sim, loaded, {P, 0, 0}, cs.centroid().data());
+  std::printf("shell strip: M_z / statics of the deformed strip = %.9g, / (-P W/2) = %.9g\n", M[2] / Ms[2], -Ms[2] / M0);
+  EXPECT_NEAR(Ms[2], -M0, 1e-3 * M0);  // the deformed lever arm, within 1e-3 of the undeformed one
+  // 1e-5: the residual motion after settling.
+  EXPECT_NEAR(M[0], Ms[0], 1e-5 * M0);
+  EXPECT_NEAR(M[1], Ms[1], 1e-5 * M0);
+  EXPECT_NEAR(M[2], Ms[2], 1e-5 * M0);
   // The same elements and nodes: equal up to the summation order.
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(F[3 + k], F[k], 1e-12 * P);
@@ -167,15 +198,16 @@ TEST(CrossSections, RadiusRectangleAndPartSetLimitTheSection) {
   const auto& F = cs.force();
   std::printf("two bars: F_x / P = %.9g (all), %.9g (radius), %.9g (PSID), %.9g (rectangle)\n", F[0] / P, F[3] / P,
               F[6] / P, F[9] / P);
-  // As the hex bar: residual motion < 1e-5 of the static values.
-  EXPECT_NEAR(F[0], 4 * P, 4e-4 * P);
-  EXPECT_NEAR(F[3], P, 1e-4 * P);
-  EXPECT_NEAR(F[6], 3 * P, 3e-4 * P);
-  EXPECT_NEAR(F[9], 3 * P, 3e-4 * P);
+  // As the hex bar: 1e-5, the residual motion after settling.
+  EXPECT_NEAR(F[0], 4 * P, 4e-5 * P);
+  EXPECT_NEAR(F[3], P, 1e-5 * P);
+  EXPECT_NEAR(F[6], 3 * P, 3e-5 * P);
+  EXPECT_NEAR(F[9], 3 * P, 3e-5 * P);
 }
 
 // Recording the section forces changes nothing: the section elements run one at a
-// time into a scratch array added in the same order, so the motion is bitwise the same.
+// time into a scratch array added in the same order, so the motion of the hexahedra is
+// bitwise the same.
 TEST(CrossSections, RunIsBitwiseUnchanged) {
   auto final_state = [](Model m, bool with) {
     m.control.end_cycle = 300;
@@ -187,9 +219,20 @@ TEST(CrossSections, RunIsBitwiseUnchanged) {
   Model hexes = bar();
   settle(hexes, nodes_where(hexes, [](double x, double, double z) { return x > kL - 1e-9 && z > kW - 1e-9; }), 1, 1.0);
   EXPECT_EQ(final_state(hexes, false), final_state(hexes, true));
-  Model shells = strip();
-  settle(shells, nodes_where(shells, [](double x, double y, double) { return x > kL - 1e-9 && y > kW - 1e-9; }), 3, 1e-3);
-  EXPECT_EQ(final_state(shells, false), final_state(shells, true));
+  // Shells: a section element runs alone through the block's scalar path where its chunk
+  // would take the four-element lane path (ELFORM 2), which rounds differently; 1e-12 of L
+  // is round-off after 300 cycles (displacements here are about 1e-4 L).
+  for (int elform : {2, 16}) {
+    Model shells = strip(elform);
+    settle(shells, nodes_where(shells, [](double x, double y, double) { return x > kL - 1e-9 && y > kW - 1e-9; }), 3,
+           1e-3);
+    const auto a = final_state(shells, false), b = final_state(shells, true);
+    ASSERT_EQ(a.size(), b.size());
+    double diff = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) diff = std::max(diff, std::abs(a[i] - b[i]));
+    std::printf("shells ELFORM %d: largest coordinate difference with sections %.3g m\n", elform, diff);
+    EXPECT_LE(diff, 1e-12 * kL);
+  }
 }
 
 // history.h5 /secforc: ids, time (t = 0, every DT, the end), force, moment, centroid (T x S x 3).
@@ -216,9 +259,9 @@ TEST(CrossSections, HistoryFileSecforc) {
   ASSERT_EQ(moment.size(), time.size() * 6);
   ASSERT_EQ(centroid.size(), time.size() * 6);
   const std::size_t last = (time.size() - 1) * 6;
-  // As the hex bar (settled: residual < 1e-5), both sections carry the end load.
-  EXPECT_NEAR(force[last], P, 1e-4 * P);
-  EXPECT_NEAR(force[last + 3], P, 1e-4 * P);
+  // As the hex bar (1e-5: residual motion after settling), both sections carry the end load.
+  EXPECT_NEAR(force[last], P, 1e-5 * P);
+  EXPECT_NEAR(force[last + 3], P, 1e-5 * P);
   EXPECT_NEAR(centroid[last], 0.05, 1e-6);
   EXPECT_NEAR(centroid[last + 3], 0.03, 1e-6);
   for (std::size_t t = 1; t < time.size(); ++t) EXPECT_GT(time[t], time[t - 1]);
