@@ -166,6 +166,61 @@ TEST(CrossSections, ShellStripCornerLoadPlaneAndSet) {
   }
 }
 
+// A Hughes-Liu cantilever (10 elements of 10 mm, 4 x 2 mm steel, kg-mm-ms) with a tip
+// load P along z, cut at x = 55: F = (0, 0, P) and, about the section node (x = 60),
+// M = (x_tip - c) x F = (0, -P (L - 60), 0): the element's nodal moment on that node
+// carries the bending moment (its force alone gives no moment about the node).
+TEST(CrossSections, BeamCantileverTipLoad) {
+  constexpr double L = 100.0, P = 1e-5, E = 210.0, rho = 7.85e-6;
+  Model m;
+  m.files = {"<test>"};
+  for (int i = 0; i <= 10; ++i) test::add_node(m, L * i / 10, 0, 0);
+  SectionBeam sec;
+  sec.id = 1;
+  sec.elform = 1;
+  sec.qr = 2;
+  sec.ts1 = sec.ts2 = 4.0;
+  sec.tt1 = sec.tt2 = 2.0;
+  sec.shrf = 5.0 / 6.0;
+  m.beam_sections.push_back(sec);
+  test::add_part(m, SectionKind::beam, 0, test::add_material(m, "*MAT_ELASTIC", test::elastic(rho, E, 0.3)));
+  for (int i = 0; i < 10; ++i) {
+    m.beams.id.push_back(i + 1);
+    m.beams.part_index.push_back(0);
+    m.beams.nodes.push_back({i, i + 1, -1});
+    m.beams.loc.push_back({});
+  }
+  test::fix(m, {0}, 63);
+  const int c = test::add_curve(m, {0.0, 1e9}, {1.0, 1.0});
+  m.nodal_loads.push_back({10, 3, c, P, {}});
+  // Settled as the beam tests' static tip load (tests/test_solver_beam.cpp): damping 2 w1,
+  // 12 periods of the first bending mode (about z: I = 4 * 2^3 / 12), residual below 1e-4.
+  const double I = 4.0 * 8.0 / 12.0, w1 = 1.875104 * 1.875104 * std::sqrt(E * I / (rho * 8.0 * L * L * L * L));
+  MassDamping d;
+  d.value = 2.0 * w1;
+  m.damping.push_back(d);
+  m.control.end_time = 12 * 2 * M_PI / w1;
+  m.output.cross_sections = {plane_x(1, 55.0)};
+  Simulation sim(m);
+  const CrossSections& cs = sim.cross_sections();
+  EXPECT_EQ(cs.num_elements(0), 1u);
+  EXPECT_EQ(cs.nodes(0), std::vector<int>{6});
+  run(sim);
+  const auto& F = cs.force();
+  const auto& M = cs.moment();
+  const auto Ms = load_moment(sim, {10}, {0, 0, P}, cs.centroid().data());
+  std::printf("beam: F = (%.3g, %.3g, %.9g) / P, M = (%.3g, %.9g, %.3g) / (P (L - 60)); statics of the deformed beam %.9g\n",
+              F[0] / P, F[1] / P, F[2] / P, M[0] / (P * 40), M[1] / (P * 40), M[2] / (P * 40), Ms[1] / (P * 40));
+  // 1e-3: the residual vibration (< 1e-4 of the static response, as in the beam tests) with a margin.
+  EXPECT_NEAR(F[0], 0.0, 1e-3 * P);
+  EXPECT_NEAR(F[1], 0.0, 1e-3 * P);
+  EXPECT_NEAR(F[2], P, 1e-3 * P);
+  EXPECT_NEAR(M[0], 0.0, 1e-3 * P * 40);
+  EXPECT_NEAR(M[1], Ms[1], 1e-3 * P * 40);
+  EXPECT_NEAR(M[2], 0.0, 1e-3 * P * 40);
+  EXPECT_NEAR(Ms[1], -P * 40, 1e-6 * P * 40);  // tip deflection 6e-5 of L: the arm along x changes by less
+}
+
 // Two separate bars (A: y in [0, W], part 1; B: y in [2W, 3W], part 2), axial
 // end loads P and 3P. Plane x = 0.045 through both: 4P; RADIUS 1.5 W about A's
 // axis: P (B's element centres are 2.5 W away); PSID = B: 3P; the rectangle
