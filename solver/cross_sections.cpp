@@ -35,8 +35,8 @@ double dot3(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1]
 }  // namespace
 
 int CrossSections::slot_of(const ElementBlock* b, int local) {
-  for (std::size_t i = 0; i < slots_.size(); ++i)
-    if (slots_[i].block == b && slots_[i].local == local) return static_cast<int>(i);
+  const auto [it, added] = slot_index_.try_emplace({b, local}, static_cast<int>(slots_.size()));
+  if (!added) return it->second;
   Slot s;
   s.block = b;
   s.local = local;
@@ -151,6 +151,7 @@ CrossSections::CrossSections(const Model& m, const double* x0, const std::vector
     ids_.push_back(cs.id);
     sections_.push_back(std::move(sec));
   }
+  slot_index_.clear();
   scratch_f_.assign(3 * num_nodes, 0.0);
   if (rotations_) scratch_m_.assign(3 * num_nodes, 0.0);
   force_.assign(3 * sections_.size(), 0.0);

@@ -17,6 +17,8 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "elements/element_block.hpp"
@@ -80,6 +82,7 @@ class CrossSections {
   std::vector<int> ids_;
   std::vector<Section> sections_;
   std::vector<Slot> slots_;
+  std::map<std::pair<const ElementBlock*, int>, int> slot_index_;  ///< set-up only
   std::vector<std::vector<std::pair<int, int>>> chunk_elements_;  ///< per chunk: (local element, slot), ascending
   std::vector<double> scratch_f_, scratch_m_;
   bool rotations_ = false;

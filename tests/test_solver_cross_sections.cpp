@@ -325,3 +325,39 @@ TEST(CrossSections, HistoryFileSecforc) {
 
 }  // namespace
 }  // namespace hbm
+
+namespace hbm {
+namespace {
+
+// A section without a computed element is refused when the run is set up (`hbm check` too),
+// naming the keyword and section.
+TEST(CrossSections, EmptySectionsAreRefusedAtSetUp) {
+  Model m = bar();
+  m.output.cross_sections = {plane_x(3, 0.2)};  // beyond the bar's end
+  try {
+    Simulation sim(m);
+    ADD_FAILURE() << "no error";
+  } catch (const SetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("*DATABASE_CROSS_SECTION_PLANE 3: the plane cuts no computed element"),
+              std::string::npos)
+        << e.what();
+  }
+  Model s = strip();
+  CrossSection set;
+  set.id = 4;
+  set.plane = false;
+  set.nodes = {0};      // a root node ...
+  set.shells = {7};     // ... not on the last shell
+  s.output.cross_sections = {set};
+  try {
+    Simulation sim(s);
+    ADD_FAILURE() << "no error";
+  } catch (const SetupError& e) {
+    EXPECT_NE(std::string(e.what()).find("*DATABASE_CROSS_SECTION_SET 4: no section element has a node of NSID"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hbm
