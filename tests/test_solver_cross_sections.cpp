@@ -361,3 +361,60 @@ TEST(CrossSections, EmptySectionsAreRefusedAtSetUp) {
 
 }  // namespace
 }  // namespace hbm
+
+namespace hbm {
+namespace {
+
+// Discrete springs: two springs in series (k = 4, nodes 0-1-2, node 0 held, masses of
+// 1 at nodes 1 and 2), pulled at node 2 by P. The SET (NSID {2}, DSID: the second spring)
+// and the PLANE x = 1.5 both carry P: the spring's force on node 2 is -P at rest.
+TEST(CrossSections, DiscreteSpringsSetAndPlane) {
+  Model m;
+  m.files = {"<test>"};
+  for (int i = 0; i < 3; ++i) test::add_node(m, i, 0, 0);
+  Material mat;
+  mat.id = 1;
+  mat.keyword = "*MAT_S01";
+  mat.params = MatSpringElasticParams{0, 4.0};
+  m.materials.push_back(mat);
+  m.discrete_sections.push_back(SectionDiscrete{});
+  test::add_part(m, SectionKind::discrete, 0, 0);
+  DiscreteElements& d = m.discretes;
+  d.id = {1, 2}, d.part_index = {0, 0}, d.nodes = {{0, 1}, {1, 2}}, d.vid = {0, 0}, d.scale = {1.0, 1.0};
+  d.offset = {0.0, 0.0}, d.loc = {{}, {}};
+  m.nodal_masses = {{1, 1, 1.0, {}}, {2, 2, 1.0, {}}};
+  test::fix(m, {0}, kDofX | kDofY | kDofZ);
+  test::fix(m, {1, 2}, kDofY | kDofZ);
+  const double P = 0.1;
+  const int c = test::add_curve(m, {0.0, 1e9}, {1.0, 1.0});
+  m.nodal_loads.push_back({2, 1, c, P, {}});
+  // Modes 1.24 and 3.24 rad/s (omega^2 = (k / m) (3 -+ sqrt 5) / 2); damping 1 per unit mass
+  // decays both at 0.5/s: after 60 s below e^-30.
+  MassDamping dmp;
+  dmp.value = 1.0;
+  m.damping.push_back(dmp);
+  m.control.end_time = 60.0;
+  CrossSection set;
+  set.id = 1;
+  set.plane = false;
+  set.nodes = {2};
+  set.discretes = {1};
+  m.output.cross_sections = {set, plane_x(2, 1.5)};
+  // TSSFAC 0.5: the springs' element steps (0.71 each) exceed the chain's 2 / 3.24 = 0.62.
+  m.control.tssfac = 0.5;
+  Simulation sim(m);
+  const CrossSections& cs = sim.cross_sections();
+  EXPECT_EQ(cs.num_elements(0), 1u);
+  EXPECT_EQ(cs.num_elements(1), 1u);
+  run(sim);
+  const auto& F = cs.force();
+  std::printf("springs: F_x / P = %.9g (SET), %.9g (PLANE); stretch of spring 2: %.9g (P/k = %.9g)\n", F[0] / P,
+              F[3] / P, sim.coordinates()[6] - sim.coordinates()[3] - 1.0, P / 4.0);
+  // 1e-9: the residual motion after settling (e^-30, 1e-13).
+  EXPECT_NEAR(F[0], P, 1e-9 * P);
+  EXPECT_NEAR(F[3], P, 1e-9 * P);
+  EXPECT_NEAR(F[1], 0.0, 1e-9 * P);
+}
+
+}  // namespace
+}  // namespace hbm
