@@ -26,9 +26,6 @@ inline bool is_blank(std::string_view s) {
 /// ASCII upper-case copy.
 std::string to_upper(std::string_view s);
 
-/// ASCII case-insensitive equality.
-bool iequals(std::string_view a, std::string_view b);
-
 /// True when s starts with prefix (case-sensitive).
 inline bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 

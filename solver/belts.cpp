@@ -275,6 +275,16 @@ void Belts::update_retractor(Retractor& r, double time, double dt, double* x, do
   }
 }
 
+bool Belts::may_move(int n, const double* xn, const double* vn, const double* x, const double* v, double scale) const {
+  const auto it = spc_.find(n);
+  if (it == spc_.end()) return true;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t j = 3 * static_cast<std::size_t>(n) + k;
+    if ((it->second >> k & 1u) && (std::abs(xn[k] - x[j]) > 1e-9 * scale || vn[k] != v[j])) return false;
+  }
+  return true;
+}
+
 void Belts::renode(int e, int from, int to) {
   for (int& n : nodes_[e]) n = n == from ? to : n;
   auto& a = node_elements_[from];
@@ -302,9 +312,7 @@ bool Belts::feed(Retractor& r, double* x, double* v) {
   // N1 is belt that has left the spool: it moves with the strand, as P does (not with the
   // geometric point at its place on A, whose velocity would be s v_P).
   for (int k = 0; k < 3; ++k) xf[k] = xr[k] + s * (xp[k] - xr[k]), vf[k] = vp[k];
-  if (const auto it = spc_.find(N1); it != spc_.end())  // a held DOF must not move
-    for (int k = 0; k < 3; ++k)
-      if ((it->second >> k & 1u) && (std::abs(xf[k] - xn[k]) > 1e-9 * lA || vf[k] != vn[k])) return false;
+  if (!may_move(N1, xf, vf, x, v, lA)) return false;
   for (int k = 0; k < 3; ++k) xn[k] = xf[k], vn[k] = vf[k];
   renode(eA, R, N1);
   renode(e2, N1, R);
@@ -428,20 +436,14 @@ bool Belts::pass_element(Ring& s, int from, double* x, double* v) {
     xn[k] = xr[k] + la * u2[k];
     vn[k] = vp[k] + vin * (u2[k] - u1[k]);
   }
-  if (const auto it = spc_.find(P); it != spc_.end())  // a held DOF must not move (a planar belt with z held passes)
-    for (int k = 0; k < 3; ++k)
-      if ((it->second >> k & 1u) && (std::abs(xn[k] - xp[k]) > 1e-9 * la || vn[k] != vp[k])) return false;
+  if (!may_move(P, xn, vn, x, v, la)) return false;  // a planar belt with z held passes
   for (int k = 0; k < 3; ++k) xp[k] = xn[k], vp[k] = vn[k];
   // C = (P', R) takes A's material; A = (R, P) now starts strand B; B = (P, Q) gives A its length.
-  for (int& n : nodes_[eC]) n = n == P ? R : n;
-  for (int& n : nodes_[eB]) n = n == R ? P : n;
+  renode(eC, P, R);
+  renode(eB, R, P);
   bC.set_unstretched(kC, l0C + l0A);
   bB.set_unstretched(kB, l0B - l0A);
   for (const int e : {eC, eA, eB}) elements_[e].first->reconnect(elements_[e].second, nodes_[e][0], nodes_[e][1], x, mass_);
-  auto& atP = node_elements_[P];
-  auto& atR = node_elements_[R];
-  std::replace(atP.begin(), atP.end(), eC, eB);
-  std::replace(atR.begin(), atR.end(), eB, eC);
   near = ref_of(eC, R), far = ref_of(eA, R);
   ++s.passes;
   return true;

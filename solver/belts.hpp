@@ -112,6 +112,9 @@ class Belts {
   bool feed(Retractor& r, double* x, double* v);
   /// The retractor's element has shrunk to LMIN: it goes back onto the spool.
   bool wind_in(Retractor& r, double* x, double* v);
+  /// Whether node n may take position xn and velocity vn (3 each): its SPC'd DOFs must keep
+  /// theirs (positions to 1e-9 `scale`, velocities exactly).
+  bool may_move(int n, const double* xn, const double* vn, const double* x, const double* v, double scale) const;
   /// Replaces node `from` by `to` in model belt element e (nodes_ and node_elements_).
   void renode(int e, int from, int to);
   /// The belt element other than `e` at node n (-1: none or more than one).
