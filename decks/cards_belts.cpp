@@ -15,9 +15,40 @@ namespace {
 constexpr Field kMat1[] = {{"mid", 10}, {"mpul", 10}, {"llcid", 10}, {"ulcid", 10},
                            {"lmin", 10}, {"cse", 10}, {"damp", 10}, {"e", 10}};
 
-void read_mat_seatbelt(Keyword& kw) {
+constexpr Field kMat2[] = {{"a", 10}, {"i", 10}, {"j", 10}, {"as", 10}, {"f", 10}, {"m", 10}, {"r", 10}};
+constexpr Field kMat3[] = {{"p1doff", 10}, {"form", 10}, {"ecoat", 10}, {"tcoat", 10},
+                           {"scoat", 10}, {"eb", 10}, {"prba", 10}, {"prab", 10}};
+constexpr Field kMat4[] = {{"gab", 10}};
+
+/// *MAT_SEATBELT_2D cards 2-4 (a missing card keeps its defaults).
+void read_mat_seatbelt_2d(Keyword& kw, BeltMaterial& bm) {
+  const auto l2 = kw.block.next_card();
+  if (!l2) return;
+  const Card c2(kw, *l2, kMat2);
+  (void)c2;  // A I J AS F M R: the bending/compression card; E on card 1 (refused when non-zero) switches it on
+  const auto l3 = kw.block.next_card();
+  if (!l3) return;
+  const Card c3(kw, *l3, kMat3);
+  bm.p1doff = c3.integer(0, 0);
+  if (bm.p1doff < 0) c3.error(0, "P1DOFF must not be negative");
+  if (c3.integer(1, 0) != 0) c3.error(1, "FORM other than 0 is not supported (2D belts here: FORM 0)");
+  for (int k = 2; k < 5; ++k)
+    if (c3.real(k, 0.0) != 0.0)
+      c3.error(k, "the coating (ECOAT TCOAT SCOAT: bending stiffness of 2D belts) is not computed; leave it blank");
+  bm.eb = c3.real(5, -0.1);
+  if (bm.eb == 0.0) c3.error(5, "EB must not be 0 (< 0: a fraction of the longitudinal modulus; > 0: the modulus)");
+  bm.prba = c3.real(6, 0.3), bm.prab = c3.real(7, 0.3);
+  const auto l4 = kw.block.next_card();
+  if (!l4) return;
+  const Card c4(kw, *l4, kMat4);
+  bm.gab = c4.real(0, 0.0);
+  if (bm.gab < 0.0) c4.error(0, "GAB must not be negative");
+}
+
+void read_mat_seatbelt(Keyword& kw, bool two_d) {
   Context& ctx = kw.ctx;
   BeltMaterial bm;
+  bm.two_d = two_d;
   if (kw.title) bm.title = kw.read_title();
   const auto l = kw.block.next_card();
   if (!l) return kw.missing_card("MID", kw.line);
@@ -34,10 +65,12 @@ void read_mat_seatbelt(Keyword& kw) {
   bm.lmin = c.real(4, 0.0);
   if (bm.lmin < 0.0) c.error(4, "LMIN (minimum element length at sliprings and retractors) must not be negative");
   bm.cse = c.real(5, 0.0);  // compressive stress elimination: shell (2D) belts only
-  bm.damp = c.real(6, 0.0);  // Rayleigh damping: shell (2D) belts only
+  if (two_d && bm.cse != 0.0 && bm.cse != 1.0) c.error(5, "CSE must be 0 or 1");
+  bm.damp = c.real(6, 0.0);  // Rayleigh damping: shell (2D) belts only (read, not applied)
   if (c.real(7, 0.0) != 0.0)
-    c.error(7, "E (the bending and compression card of 1D belts: A I J AS F M R) is not computed; 1D belts "
-               "here are tension-only (leave E blank)");
+    c.error(7, "E (the bending and compression card of belts: A I J AS F M R) is not computed; belts here are "
+               "tension-only (leave E blank)");
+  if (two_d) read_mat_seatbelt_2d(kw, bm);
   ctx.model.belts.materials.push_back(std::move(bm));
   kw.reject_extra_rows();
 }
@@ -81,10 +114,19 @@ void read_element_seatbelt(Keyword& kw) {
     if (sbrid < 0) c.error(4, "SBRID must be 0 or a retractor id");
     const double slen = c.real(5, 0.0);
     if (slen < 0.0) c.error(5, "SLEN (initial slack length) must not be negative");
-    if (c.integer(6, 0) != 0 || c.integer(7, 0) != 0)
-      c.error(c.integer(6, 0) != 0 ? 6 : 7,
-              "N3/N4 (a 2D, shell-meshed belt element) are not supported: 2D belts are not implemented (use 1D belt "
-              "elements, or model the shell part of the belt with *MAT_FABRIC membranes)");
+    const int n3 = c.id(6, IdKind::node), n4 = c.id(7, IdKind::node);
+    if (n3 != 0 || n4 != 0) {  // a 2D belt element: a quadrilateral membrane, stored with the shells
+      if (n3 <= 0 || n4 <= 0) c.error(n3 <= 0 ? 6 : 7, "a 2D belt element needs both N3 and N4 (a quadrilateral)");
+      if (n3 == n4 || n3 == n1 || n3 == n2 || n4 == n1 || n4 == n2)
+        c.error(7, "the four nodes of a 2D belt element must differ (triangles are not supported)");
+      if (sbrid != 0) c.error(4, "SBRID: 2D belt elements do not pass retractors here (end the 2D belt in 1D elements)");
+      if (slen != 0.0) c.error(5, "SLEN (initial slack) is not supported on 2D belt elements");
+      ShellElements& s = ctx.model.shells;
+      ctx.model.belts.shell_elements.push_back(static_cast<int>(s.size()));
+      s.id.push_back(eid), s.part_index.push_back(pid), s.nodes.push_back({n1, n2, n3, n4});
+      s.thickness.push_back({0.0, 0.0, 0.0, 0.0}), s.loc.push_back(ctx.loc(r->number));
+      continue;
+    }
     be.id.push_back(eid), be.part_index.push_back(pid), be.nodes.push_back({n1, n2});
     be.sbrid.push_back(sbrid), be.slen.push_back(slen), be.loc.push_back(ctx.loc(r->number));
   }
@@ -307,8 +349,10 @@ void read_pretensioner(Keyword& kw) {
 }  // namespace
 
 void register_belt_cards(Registry& r) {
-  r.add({"MAT_SEATBELT", read_mat_seatbelt, kTitleOption});
-  r.add({"MAT_B01", read_mat_seatbelt, kTitleOption});
+  r.add({"MAT_SEATBELT", [](Keyword& kw) { read_mat_seatbelt(kw, false); }, kTitleOption});
+  r.add({"MAT_B01", [](Keyword& kw) { read_mat_seatbelt(kw, false); }, kTitleOption});
+  r.add({"MAT_SEATBELT_2D", [](Keyword& kw) { read_mat_seatbelt(kw, true); }, kTitleOption});
+  r.add({"MAT_B01_2D", [](Keyword& kw) { read_mat_seatbelt(kw, true); }, kTitleOption});
   r.add({"SECTION_SEATBELT", read_section_seatbelt, kTitleOption});
   r.add({"ELEMENT_SEATBELT", read_element_seatbelt, 0});
   r.add({"ELEMENT_SEATBELT_SLIPRING", read_slipring, 0});

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <variant>
 
 #include "decks/resolve.hpp"
 
@@ -101,8 +103,141 @@ bool belt_part(Resolver& r, int i, const PartRaw& raw) {
                    fmt::format("a seat-belt part (SECID {} is a *SECTION_SEATBELT) needs a *MAT_SEATBELT; material {} is {}",
                                raw.secid, raw.mid, r.materials.find(raw.mid) >= 0 ? "another law" : "not defined"));
   b.parts.emplace_back(i, mat);
+  if (mat >= 0 && b.materials[static_cast<std::size_t>(mat)].two_d) {
+    // A 2D belt part: its elements are membranes (ELFORM 9) of an internal fabric
+    // (transverse and shear stiffness), whose density and moduli resolve_belts sets
+    // from the belt's width; the longitudinal force is carried by internal 1D
+    // elements along the element edges (docs/theory/seatbelts.md, "2D belts").
+    BeltMaterial& bm = b.materials[static_cast<std::size_t>(mat)];
+    const BeltSection& bs = b.sections[static_cast<std::size_t>(index_of(b.sections, raw.secid))];
+    SectionShell sec;
+    sec.id = bs.id, sec.elform = 9, sec.nip = 1, sec.t = {bs.thick, bs.thick, bs.thick, bs.thick}, sec.loc = bs.loc;
+    if (!(bs.thick > 0.0))
+      r.error(bs.loc, kSec, "thick", fmt::format("a 2D belt part ({} uses *MAT_SEATBELT_2D {}) needs THICK > 0", part.id, bm.id));
+    r.m.shell_sections.push_back(sec);
+    part.section_kind = SectionKind::shell;
+    part.section_index = static_cast<int>(r.m.shell_sections.size()) - 1;
+    // The fabric material: expand_2d_belts (Model::materials is parallel to the raw materials until then).
+  }
   return true;
 }
+
+namespace {
+
+/// The 2D belt elements of each 2D belt part as membranes plus internal 1D
+/// edge elements: elements sharing a longitudinal edge (N1-N2 or N4-N3) form
+/// one cross-section row of width W = sum of the element widths (the mean of
+/// the transverse edges N2-N3 and N4-N1); each element gives half its width
+/// share w / W to each of its two longitudinal edges, and each edge becomes one
+/// internal 1D element carrying that share of the belt's force curve. The
+/// fabric gets the density MPUL / (W t) (W averaged over the rows), no
+/// longitudinal stiffness, EB (|EB| E_L when negative, E_L = S / (W t) with S
+/// the largest slope of LLCID) and GAB (0: EB / (2 (1 + PRBA))).
+void expand_2d_belts(Resolver& r) {
+  Model& m = r.m;
+  ModelBelts& b = m.belts;
+  if (b.shell_elements.empty()) return;
+  const double* x = m.coordinates.data();
+  auto dist = [&](int a, int c) {
+    double s = 0.0;
+    for (int k = 0; k < 3; ++k) s += (x[3 * c + k] - x[3 * a + k]) * (x[3 * c + k] - x[3 * a + k]);
+    return std::sqrt(s);
+  };
+  std::set<int> used_ids(b.elements.id.begin(), b.elements.id.end());
+  BeltElements& be = b.elements;
+  if (be.share.empty()) be.share.assign(be.size(), 1.0), be.internal.assign(be.size(), 0);
+  std::map<int, std::vector<int>> by_part;  // part index -> shell indices
+  for (const int e : b.shell_elements) {
+    const int pi = m.shells.part_index[static_cast<std::size_t>(e)];
+    const int mat = pi < 0 ? -1 : b.material_of_part(pi);
+    if (mat < 0 || !b.materials[static_cast<std::size_t>(mat)].two_d) {
+      if (pi >= 0)
+        r.error(m.shells.loc[static_cast<std::size_t>(e)], kElem, "pid",
+                fmt::format("element {} has N3/N4 (a 2D belt element): its part {} needs a *MAT_SEATBELT_2D",
+                            m.shells.id[static_cast<std::size_t>(e)], m.parts[static_cast<std::size_t>(pi)].id));
+      continue;
+    }
+    by_part[pi].push_back(e);
+  }
+  for (const auto& [pi, elems] : by_part) {
+    BeltMaterial& bm = b.materials[static_cast<std::size_t>(b.material_of_part(pi))];
+    // Rows: union-find over the elements through their longitudinal edges.
+    const std::size_t n = elems.size();
+    std::vector<std::size_t> root(n);
+    for (std::size_t k = 0; k < n; ++k) root[k] = k;
+    auto find = [&](std::size_t k) {
+      while (root[k] != k) k = root[k] = root[root[k]];
+      return k;
+    };
+    std::map<std::pair<int, int>, std::vector<std::size_t>> edges;  // longitudinal edge (n1 < n2) -> elements
+    auto key = [](int a, int c) { return a < c ? std::make_pair(a, c) : std::make_pair(c, a); };
+    std::vector<double> width(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& q = m.shells.nodes[static_cast<std::size_t>(elems[k])];
+      width[k] = 0.5 * (dist(q[1], q[2]) + dist(q[3], q[0]));
+      edges[key(q[0], q[1])].push_back(k);
+      edges[key(q[3], q[2])].push_back(k);
+    }
+    for (const auto& [edge, list] : edges)
+      for (std::size_t j = 1; j < list.size(); ++j) root[find(list[j])] = find(list[0]);
+    std::map<std::size_t, double> row_width;
+    for (std::size_t k = 0; k < n; ++k) row_width[find(k)] += width[k];
+    double w_mean = 0.0;
+    for (const auto& [row, w] : row_width) w_mean += w;
+    w_mean /= static_cast<double>(row_width.size());
+    // Internal 1D elements, one per longitudinal edge, in the order of the deck's elements.
+    std::map<std::pair<int, int>, int> made;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t e = static_cast<std::size_t>(elems[k]);
+      const auto& q = m.shells.nodes[e];
+      const double half = 0.5 * width[k] / row_width[find(k)];
+      const std::array<std::array<int, 2>, 2> sides{{{q[0], q[1]}, {q[3], q[2]}}};
+      for (int s = 0; s < 2; ++s) {
+        const auto [it, fresh] = made.emplace(key(sides[s][0], sides[s][1]), static_cast<int>(be.size()));
+        if (!fresh) {
+          be.share[static_cast<std::size_t>(it->second)] += half;
+          continue;
+        }
+        const int id = 10 * m.shells.id[e] + (s == 0 ? 1 : 3);  // edge N1-N2: 10 EID + 1, edge N4-N3: 10 EID + 3
+        if (!used_ids.insert(id).second)
+          r.error(m.shells.loc[e], kElem, "eid",
+                  fmt::format("the internal 1D element {} of 2D belt element {} (edge {}) has the id of another belt "
+                              "element (hbm numbers the edges 10 EID + 1 and 10 EID + 3)",
+                              id, m.shells.id[e], s == 0 ? "N1-N2" : "N4-N3"));
+        be.id.push_back(id), be.part_index.push_back(pi), be.nodes.push_back(sides[s]);
+        be.sbrid.push_back(0), be.slen.push_back(0.0), be.loc.push_back(m.shells.loc[e]);
+        be.share.push_back(half), be.internal.push_back(1);
+      }
+    }
+    // The internal fabric.
+    const Part& part = m.parts[static_cast<std::size_t>(pi)];
+    const double t = m.shell_sections[static_cast<std::size_t>(part.section_index)].t[0];
+    double smax = 0.0;
+    if (bm.load_curve >= 0) {
+      const Curve& c = m.curves[static_cast<std::size_t>(bm.load_curve)];
+      for (std::size_t i = 1; i < c.x.size(); ++i)
+        if (c.x[i] > c.x[i - 1]) smax = std::max(smax, (c.y[i] - c.y[i - 1]) / (c.x[i] - c.x[i - 1]));
+      if (!c.x.empty() && c.x.front() > 0.0) smax = std::max(smax, c.y.front() / c.x.front());
+    }
+    // One fabric per part: its density depends on the part's belt width.
+    Material fm;
+    fm.id = bm.id, fm.keyword = "*MAT_SEATBELT_2D", fm.title = bm.title, fm.loc = bm.loc;
+    fm.params = MatFabricParams{};
+    m.materials.push_back(std::move(fm));
+    m.parts[static_cast<std::size_t>(pi)].material_index = static_cast<int>(m.materials.size()) - 1;
+    if (!(t > 0.0) || !(w_mean > 0.0)) continue;
+    auto& fp = std::get<MatFabricParams>(m.materials.back().params);
+    const double e_long = smax / (w_mean * t);
+    fp.rho = bm.mpul / (w_mean * t);
+    fp.ea = 0.0;
+    fp.eb = bm.eb < 0.0 ? -bm.eb * e_long : bm.eb;
+    fp.prba = 0.0;
+    fp.gab = bm.gab > 0.0 ? bm.gab : fp.eb / (2.0 * (1.0 + bm.prba));
+    fp.cse = bm.cse;
+  }
+}
+
+}  // namespace
 
 void resolve_belts(Resolver& r) {
   Model& m = r.m;
@@ -142,7 +277,14 @@ void resolve_belts(Resolver& r) {
         }
     };
     other(m.solids.part_index, m.solids.id, m.solids.loc, "*ELEMENT_SOLID");
-    other(m.shells.part_index, m.shells.id, m.shells.loc, "*ELEMENT_SHELL");
+    {  // 2D belt elements are stored with the shells: those are not "other" elements
+      std::vector<char> two_d(m.shells.size(), 0);
+      for (const int e : b.shell_elements) two_d[static_cast<std::size_t>(e)] = 1;
+      std::vector<int> parts(m.shells.part_index);
+      for (std::size_t e = 0; e < parts.size(); ++e)
+        if (two_d[e]) parts[e] = -1;
+      other(parts, m.shells.id, m.shells.loc, "*ELEMENT_SHELL");
+    }
     other(m.beams.part_index, m.beams.id, m.beams.loc, "*ELEMENT_BEAM");
     other(m.discretes.part_index, m.discretes.id, m.discretes.loc, "*ELEMENT_DISCRETE");
   }
@@ -268,6 +410,7 @@ void resolve_belts(Resolver& r) {
       p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", false);
     }
   }
+  expand_2d_belts(r);
 }
 
 }  // namespace hbm::deck

@@ -5,7 +5,8 @@
 // sliprings and retractors change, solver/belts.hpp); on unloading the
 // unloading curve shifted along the strain axis to meet the loading curve at
 // the largest strain reached (LS-DYNA Keyword User's Manual Vol. II, *MAT_B01).
-// Mass MPUL l0 lumped half to each node.
+// Mass MPUL l0 lumped half to each node. The internal edge elements of a 2D
+// belt carry a share of the curve's force and no mass (set_shares).
 
 #include <algorithm>
 #include <cmath>
@@ -74,6 +75,11 @@ class SeatbeltBlock final : public StructuralBlock {
   /// Elements stored on a retractor's spool (before initialize): > 0 the fed
   /// length LFED, which is also the belt their mass comes from; 0: not stored.
   void set_stored(std::vector<double> lfed) { stored_ = std::move(lfed); }
+  /// Per element (before initialize): the fraction of the curves' force it
+  /// carries and the fraction of MPUL l0 it lumps to its nodes.
+  void set_shares(std::vector<double> force, std::vector<double> mass) {
+    share_ = std::move(force), mass_share_ = std::move(mass);
+  }
 
   void initialize(const double* x0) override {
     for (int e = 0; e < size(); ++e) {
@@ -94,7 +100,7 @@ class SeatbeltBlock final : public StructuralBlock {
 
   void add_mass(const double*, double* mass, double*) const override {
     for (int e = 0; e < size(); ++e) {
-      const double half = 0.5 * mpul_ * mass_l0_[e];
+      const double half = 0.5 * mpul_ * mass_l0_[e] * (mass_share_.empty() ? 1.0 : mass_share_[e]);
       mass[conn[2 * e]] += half;
       mass[conn[2 * e + 1]] += half;
     }
@@ -116,7 +122,7 @@ class SeatbeltBlock final : public StructuralBlock {
       const std::size_t p = 3 * static_cast<std::size_t>(conn[2 * e]), q = 3 * static_cast<std::size_t>(conn[2 * e + 1]);
       const double d[3] = {nodes.x[q] - nodes.x[p], nodes.x[q + 1] - nodes.x[p + 1], nodes.x[q + 2] - nodes.x[p + 2]};
       const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      const double F = update_force(e, l / l0_[e] - 1.0);
+      const double F = share(e) * update_force(e, l / l0_[e] - 1.0);
       out.internal_energy += 0.5 * (force_[e] + F) * (l - length_[e]);  // work of the axial force, trapezoidal
       force_[e] = F, length_[e] = l;
       if (F > 0.0 && l > 0.0) {
@@ -137,7 +143,7 @@ class SeatbeltBlock final : public StructuralBlock {
   // --- for sliprings and retractors (solver/belts.hpp), between element passes ---
   /// The tension of block-local element e at length l and unstretched length l0
   /// on its present loading/unloading branch (its history is not changed).
-  double trial_force(int e, double l, double l0) const { return force_of(e, l / l0 - 1.0); }
+  double trial_force(int e, double l, double l0) const { return share(e) * force_of(e, l / l0 - 1.0); }
   double unstretched(int e) const { return l0_[e]; }
   void set_unstretched(int e, double l0) { l0_[e] = l0; }
   double force(int e) const { return force_[e]; }
@@ -155,6 +161,7 @@ class SeatbeltBlock final : public StructuralBlock {
   double max_slope() const { return smax_; }
 
  private:
+  double share(int e) const { return share_.empty() ? 1.0 : share_[e]; }
   /// 1 / m_eff of element e's two nodes, m_eff = m1 m2 / (m1 + m2) (one massless node: the other's mass).
   void set_inv_meff(int e, const double* mass) {
     const double m1 = mass[conn[2 * e]], m2 = mass[conn[2 * e + 1]];
@@ -180,7 +187,7 @@ class SeatbeltBlock final : public StructuralBlock {
   /// dt = l0 sqrt(MPUL / S) = l0 / c, the wave transit time of one element.
   double step(int e) const {
     if (!(smax_ > 0.0) || !(inv_meff_[e] > 0.0)) return 1e300;
-    return std::sqrt(2.0 * l0_[e] / (smax_ * inv_meff_[e]));
+    return std::sqrt(2.0 * l0_[e] / (share(e) * smax_ * inv_meff_[e]));
   }
   double length(const double* x, int e) const {
     const double* p = x + 3 * static_cast<std::size_t>(conn[2 * e]);
@@ -190,7 +197,7 @@ class SeatbeltBlock final : public StructuralBlock {
 
   BeltCurve load_, unload_;
   double mpul_, lmin_, smax_ = 0.0;
-  std::vector<double> slack_, stored_, l0_, mass_l0_, eps_max_, shift_, force_, length_, inv_meff_;
+  std::vector<double> slack_, stored_, share_, mass_share_, l0_, mass_l0_, eps_max_, shift_, force_, length_, inv_meff_;
 };
 
 }  // namespace hbm

@@ -13,7 +13,8 @@
 
 namespace hbm {
 
-/// *MAT_SEATBELT (*MAT_B01), 1D belts.
+/// *MAT_SEATBELT (*MAT_B01), 1D belts, and *MAT_SEATBELT_2D (shell belts:
+/// docs/theory/seatbelts.md, "2D belts").
 struct BeltMaterial {
   int id = 0;
   std::string title;
@@ -21,7 +22,14 @@ struct BeltMaterial {
   int llcid = 0, ulcid = 0;      ///< loading / unloading curves: force vs engineering strain (as read)
   int load_curve = -1, unload_curve = -1;  ///< into Model::curves (resolved; unload -1: unload along LLCID)
   double lmin = 0.0;             ///< minimum unstretched length of elements at sliprings and retractors
-  double cse = 0.0, damp = 0.0;  ///< read; shell-belt (2D) options, not used by 1D belts
+  double cse = 0.0, damp = 0.0;  ///< shell-belt (2D) options: CSE eliminates transverse compression; DAMP read
+  // *MAT_SEATBELT_2D cards 3 and 4.
+  bool two_d = false;
+  int p1doff = 0;                ///< part id offset of the internal 1D elements (read; hbm keeps them in the 2D part)
+  double eb = -0.1;              ///< transverse modulus; < 0: |EB| times the longitudinal modulus of LLCID
+  double prba = 0.3, prab = 0.3; ///< read; the internal fabric has no longitudinal stiffness to couple to
+  double gab = 0.0;              ///< in-plane shear modulus (0: EB / (2 (1 + PRBA)))
+  int fabric_material = -1;      ///< 2D: the internal *MAT_FABRIC-like membrane material, into Model::materials (resolved)
   SourceLoc loc;
 };
 
@@ -33,14 +41,22 @@ struct BeltSection {
   SourceLoc loc;
 };
 
-/// *ELEMENT_SEATBELT (1D: N3 = N4 = 0).
+/// *ELEMENT_SEATBELT (1D: N3 = N4 = 0), and the internal 1D elements along the
+/// longitudinal edges of 2D belts (generated at resolution, `internal` set).
 struct BeltElements {
   std::vector<int> id, part_index;  ///< part index into Model::parts (resolved; the part id before)
   std::vector<std::array<int, 2>> nodes;  ///< node indices (resolved; ids before)
   std::vector<int> sbrid;           ///< retractor id as read (0: none)
   std::vector<double> slen;         ///< initial slack: the unstretched length is |x2 - x1| + SLEN
   std::vector<SourceLoc> loc;
+  /// Internal edge elements of a 2D belt: the fraction of the belt's force
+  /// curve the edge carries (its width share), and no mass of their own (the
+  /// membrane carries the belt's mass). Empty: every element is a 1D belt (1, with mass).
+  std::vector<double> share;
+  std::vector<char> internal;
   std::size_t size() const { return id.size(); }
+  double share_of(std::size_t e) const { return share.empty() ? 1.0 : share[e]; }
+  bool is_internal(std::size_t e) const { return !internal.empty() && internal[e] != 0; }
 };
 
 /// *ELEMENT_SEATBELT_SENSOR.
@@ -120,6 +136,8 @@ struct ModelBelts {
   std::vector<BeltRetractor> retractors;
   std::vector<BeltSlipring> sliprings;
   std::vector<BeltPretensioner> pretensioners;
+  /// 2D belt elements (*ELEMENT_SEATBELT with N3, N4): stored as shells, into Model::shells.
+  std::vector<int> shell_elements;
   /// Per seat-belt part (a *PART whose SECID is a *SECTION_SEATBELT): the part
   /// index and its material index into `materials` (resolved).
   std::vector<std::pair<int, int>> parts;

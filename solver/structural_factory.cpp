@@ -634,7 +634,9 @@ std::unique_ptr<StructuralBlock> make_membrane(const Model& m, const Part& part,
                                    material_name(mat), fb->form));
   if (fb->cse != 0.0 && fb->cse != 1.0)
     reject(m, mat.loc, fmt::format("{}: field CSE: must be 0 or 1, got {:g}", material_name(mat), fb->cse));
-  if (!(fb->ea > 0.0) || !(fb->eb > 0.0) || !(fb->gab > 0.0))
+  // The internal fabric of a 2D belt has no longitudinal stiffness (its edges' 1D elements carry it).
+  const bool belt_2d = mat.keyword == "*MAT_SEATBELT_2D";
+  if (!(fb->ea > 0.0 || (belt_2d && fb->ea == 0.0)) || !(fb->eb > 0.0) || !(fb->gab > 0.0))
     reject(m, mat.loc, fmt::format("{}: fields EA/EB/GAB: must be > 0", material_name(mat)));
   if (!(fb->prba * fb->prba * fb->ea / fb->eb < 1.0))
     reject(m, mat.loc, fmt::format("{}: field PRBA: nu_ab nu_ba = PRBA^2 EA/EB must be < 1", material_name(mat)));
@@ -872,6 +874,11 @@ void add_seatbelt_blocks(const Model& m, std::vector<std::unique_ptr<StructuralB
         for (std::size_t k = 0; k < elems.size(); ++k)
           if (elems[k] == e) stored[k] = rt.lfed, any = true;
     if (any) b->set_stored(std::move(stored));
+    if (!be.share.empty()) {  // 2D belts' internal edge elements: a width share of the force, no mass
+      std::vector<double> force, mass;
+      for (int e : elems) force.push_back(be.share_of(e)), mass.push_back(be.is_internal(e) ? 0.0 : 1.0);
+      b->set_shares(std::move(force), std::move(mass));
+    }
     b->part_index = pi;
     b->element_index = elems;
     blocks.push_back(std::move(b));

@@ -99,10 +99,10 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   // E (bending card) on *MAT_SEATBELT.
   auto e = errors_of(d, belt_deck("", cols({"4", "1e-5", "7", "0", "5.0", "", "", "200."})));
   EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT", "e", "not computed")) << test::dump(e);
-  // 2D belt elements (N3, N4).
+  // A 2D belt element (N3, N4) in a part whose material is a 1D *MAT_SEATBELT.
   e = errors_of(d, belt_deck("", "", "", elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") +
                                             elem("3", "1", "3", "4", "0", "0.0", "2", "1")));
-  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "n3", "2D")) << test::dump(e);
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "pid", "*MAT_SEATBELT_2D")) << test::dump(e);
   // Orientation-dependent friction on the slipring.
   e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "3", "", "", "4"}) + cols({"0.5"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "k", "not computed")) << test::dump(e);
@@ -179,6 +179,98 @@ TEST(DeckBelts, BadValuesAndIdsNameTheField) {
   // Sensor type out of range.
   e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_SENSOR\n" + cols({"2", "7"}) + cols({"1.0"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SENSOR", "sbstyp", "SBSTYP 7")) << test::dump(e);
+}
+
+
+/// A 2 x 2 strip of 2D belt elements (x along the belt, 20 mm long, 10 + 20 mm
+/// wide) of part 5 with *MAT_SEATBELT_2D 6; `mat3`/`mat4`: its cards 3 and 4.
+std::string belt_2d_deck(const std::string& mat3 = "", const std::string& mat4 = "", const std::string& extra = "",
+                         const char* thick = "1.2") {
+  std::string s = "*KEYWORD\n*NODE\n";
+  const double y[3] = {0.0, 10.0, 30.0};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s += node_line(11 + 3 * i + j, 20.0 * i, y[j], 0.0);
+  s += curve(7, {{"0.0", "0.0"}, {"0.1", "10.0"}});  // S = 100 kN
+  s += "*PART\nbelt 2D\n" + cols({"5", "4", "6"}) + "*SECTION_SEATBELT\n" + cols({"4", "0.0", thick});
+  s += "*MAT_SEATBELT_2D\n" + cols({"6", "6e-5", "7", "0", "", "1"}) + cols({"0.0"}) +
+       (mat3.empty() ? cols({"0", "0", "", "", "", "-0.2", "0.25"}) : mat3) + (mat4.empty() ? cols({""}) : mat4);
+  s += "*ELEMENT_SEATBELT\n";
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      const int n1 = 11 + 3 * i + j;
+      s += elem(std::to_string(1 + 2 * i + j).c_str(), "5", std::to_string(n1).c_str(), std::to_string(n1 + 3).c_str(),
+                "0", "0.0", std::to_string(n1 + 4).c_str(), std::to_string(n1 + 1).c_str());
+    }
+  return s + extra + "*END\n";
+}
+
+TEST(DeckBelts, TwoDimensionalBeltBecomesMembranesAndEdgeElements) {
+  TempDir d;
+  const Model m = read_text(d, belt_2d_deck());
+  const ModelBelts& b = m.belts;
+  ASSERT_EQ(b.materials.size(), 1u);
+  EXPECT_TRUE(b.materials[0].two_d);
+  EXPECT_DOUBLE_EQ(b.materials[0].eb, -0.2);
+  EXPECT_DOUBLE_EQ(b.materials[0].prba, 0.25);
+  EXPECT_DOUBLE_EQ(b.materials[0].cse, 1.0);
+  // The four quads are shells of part 5, which now has a shell section (ELFORM 9, THICK) and a fabric.
+  ASSERT_EQ(m.shells.size(), 4u);
+  EXPECT_EQ(b.shell_elements, (std::vector<int>{0, 1, 2, 3}));
+  const Part& part = m.parts[0];
+  ASSERT_EQ(part.section_kind, SectionKind::shell);
+  const SectionShell& sec = m.shell_sections[static_cast<std::size_t>(part.section_index)];
+  EXPECT_EQ(sec.elform, 9);
+  EXPECT_DOUBLE_EQ(sec.t[0], 1.2);
+  const auto& fp = std::get<MatFabricParams>(m.materials[static_cast<std::size_t>(part.material_index)].params);
+  const double W = 30.0, t = 1.2, S = 100.0;  // both rows are 30 mm wide
+  EXPECT_DOUBLE_EQ(fp.rho, 6e-5 / (W * t));
+  EXPECT_DOUBLE_EQ(fp.ea, 0.0);
+  EXPECT_DOUBLE_EQ(fp.eb, 0.2 * S / (W * t));              // |EB| E_L
+  EXPECT_DOUBLE_EQ(fp.gab, fp.eb / (2.0 * (1.0 + 0.25)));  // GAB blank: EB / (2 (1 + PRBA))
+  EXPECT_DOUBLE_EQ(fp.cse, 1.0);
+  // Three strands (y = 0, 10, 30) of two edges each: shares 5/30, 15/30, 10/30 of the belt.
+  ASSERT_EQ(b.elements.size(), 6u);
+  double total = 0.0;
+  for (std::size_t e = 0; e < b.elements.size(); ++e) {
+    EXPECT_TRUE(b.elements.is_internal(e));
+    const int j = b.elements.nodes[e][0] % 3;  // node index 3 i + j
+    EXPECT_DOUBLE_EQ(b.elements.share[e], (j == 0 ? 5.0 : j == 1 ? 15.0 : 10.0) / 30.0) << b.elements.id[e];
+    total += b.elements.share[e];
+  }
+  EXPECT_DOUBLE_EQ(total, 2.0);  // each of the two rows carries the whole belt
+  // Ids: 10 EID + 1 for the N1-N2 edge, 10 EID + 3 for N4-N3 (element 1: nodes 11-14 and 12-15).
+  EXPECT_EQ(b.elements.id[0], 11);
+  EXPECT_EQ(b.elements.id[1], 13);
+  // GAB given.
+  const Model g = read_text(d, belt_2d_deck("", cols({"0.05"})));
+  EXPECT_DOUBLE_EQ(std::get<MatFabricParams>(g.materials[static_cast<std::size_t>(g.parts[0].material_index)].params).gab, 0.05);
+}
+
+TEST(DeckBelts, TwoDimensionalBeltRefusals) {
+  TempDir d;
+  auto e = errors_of(d, belt_2d_deck(cols({"0", "1"})));
+  EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT_2D", "form", "FORM")) << test::dump(e);
+  e = errors_of(d, belt_2d_deck(cols({"0", "0", "200."})));
+  EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT_2D", "ecoat", "coating")) << test::dump(e);
+  e = errors_of(d, belt_2d_deck(cols({"0", "0", "", "", "", "0.0"}) + cols({""})));
+  EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT_2D", "eb", "EB")) << test::dump(e);
+  e = errors_of(d, belt_2d_deck("", cols({"-1.0"})));
+  EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT_2D", "gab", "GAB")) << test::dump(e);
+  e = errors_of(d, belt_2d_deck("", "", "", "0.0"));
+  EXPECT_TRUE(has_error(e, 0, "*SECTION_SEATBELT", "thick", "THICK > 0")) << test::dump(e);
+  // N3 without N4; a retractor or slack on a 2D element.
+  e = errors_of(d, belt_2d_deck("", "", "*ELEMENT_SEATBELT\n" + elem("9", "5", "11", "14", "0", "0.0", "15")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "n4", "both N3 and N4")) << test::dump(e);
+  e = errors_of(d, belt_2d_deck("", "", "*ELEMENT_SEATBELT\n" + elem("9", "5", "11", "14", "1", "0.0", "15", "12")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "sbrid", "retractors")) << test::dump(e);
+  e = errors_of(d, belt_2d_deck("", "", "*ELEMENT_SEATBELT\n" + elem("9", "5", "11", "14", "0", "2.0", "15", "12")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "slen", "slack")) << test::dump(e);
+  // An *ELEMENT_SHELL in the 2D belt part.
+  e = errors_of(d, belt_2d_deck("", "", "*ELEMENT_SHELL\n" + cols({"90", "5", "11", "14", "15", "12"}, 8)));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SHELL", "pid", "seat-belt part")) << test::dump(e);
+  // An internal edge id that another belt element has (10 EID + 1 = 11).
+  e = errors_of(d, belt_2d_deck("", "", "*NODE\n" + node_line(40, 0, 50, 0) + "*ELEMENT_SEATBELT\n" + elem("11", "5", "11", "40")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "eid", "10 EID + 1")) << test::dump(e);
 }
 
 }  // namespace
