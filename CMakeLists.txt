@@ -43,6 +43,9 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# librsvg renders hbm post's own SVG plots into PNG (post/png_plot.cpp; Debian librsvg2-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 
 configure_file(solver/version.hpp.in ${CMAKE_BINARY_DIR}/generated/hbm/version.hpp)
 
@@ -82,6 +85,7 @@ endif()
 hbm_library(hbm_post post/*.cpp)
 target_include_directories(hbm_post SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hbm_post PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(hbm_post PRIVATE PkgConfig::RSVG)
 
 file(GLOB HBM_SOLVER_SOURCES CONFIGURE_DEPENDS solver/*.cpp elements/*.cpp contact/*.cpp)
 list(FILTER HBM_SOLVER_SOURCES EXCLUDE REGEX "solver/model\\.cpp$")

@@ -10,6 +10,7 @@
 
 #include "hbm/version.hpp"
 #include "post/file_util.hpp"
+#include "post/png_plot.hpp"
 #include "post/svg_plot.hpp"
 
 namespace hbm::post {
@@ -44,6 +45,7 @@ std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) :
 /// Plots, one per criterion: every run's curves, test and corridor curves of the first run.
 struct PlotFile {
   std::string stem, svg, title;
+  int width = 0, height = 0;  ///< px, of the SVG and of its PNG twin
 };
 std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<CriterionResult>& results) {
   std::vector<PlotFile> plots;
@@ -76,11 +78,12 @@ std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<Cri
       p.title += fmt::format(" = {:.5g} {}", value, value_unit == "1" ? "" : value_unit);
     }
     p.id = file_stem(i, config.criteria[i].name);
-    plots.push_back({p.id, render_svg(p), p.title});
+    plots.push_back({p.id, render_svg(p), p.title, p.width, p.height});
   }
   return plots;
 }
 
+/// plot: the plot's file stem (empty: none).
 json result_json(const CriterionResult& r, const std::string& plot) {
   json j{{"run", r.run},     {"name", r.name}, {"criterion", r.criterion},
          {"value", r.value}, {"unit", r.unit}, {"time_s", r.times}};
@@ -92,7 +95,7 @@ json result_json(const CriterionResult& r, const std::string& plot) {
                      {"shift_samples", r.rating->shift}};
   if (r.corridor_fraction) j["corridor_fraction"] = *r.corridor_fraction;
   for (const auto& [k, v] : r.extra) j["extra"][k] = v;
-  if (!plot.empty()) j["plot"] = plot;
+  if (!plot.empty()) j["plot"] = fmt::format("plots/{}.svg", plot), j["plot_png"] = fmt::format("plots/{}.png", plot);
   return j;
 }
 
@@ -138,8 +141,8 @@ std::string report_html(const std::vector<RunRef>& runs, const PostConfig& confi
   }
   h += "</table>\n<h2>Plots</h2>\n";
   for (const PlotFile& p : plots)
-    h += fmt::format("<figure>\n{}<figcaption>{} (plots/{}.svg)</figcaption>\n</figure>\n", p.svg, html_escape(p.title),
-                     p.stem);
+    h += fmt::format("<figure>\n{}<figcaption>{} (plots/{}.svg, plots/{}.png)</figcaption>\n</figure>\n", p.svg,
+                     html_escape(p.title), p.stem, p.stem);
   h += "</body>\n</html>\n";
   return h;
 }
@@ -170,10 +173,13 @@ std::size_t write_post_outputs(const fs::path& out_in, const std::vector<RunRef>
     for (const CriterionResult& r : results) {
       std::string plot;
       for (const PlotFile& p : plots)
-        if (p.stem == file_stem(r.index, config.criteria[r.index].name)) plot = fmt::format("plots/{}.svg", p.stem);
+        if (p.stem == file_stem(r.index, config.criteria[r.index].name)) plot = p.stem;
       j["results"].push_back(result_json(r, plot));
     }
-    for (const PlotFile& p : plots) write_text(tmp / "plots" / fmt::format("{}.svg", p.stem), p.svg);
+    for (const PlotFile& p : plots) {
+      write_text(tmp / "plots" / fmt::format("{}.svg", p.stem), p.svg);
+      write_png_from_svg(p.svg, p.width, p.height, tmp / "plots" / fmt::format("{}.png", p.stem));
+    }
     write_text(tmp / "results.csv", results_csv(results));
     write_text(tmp / "report.html", report_html(runs, config, results, plots));
     write_text(tmp / "results.json", fmt::format("{}\n", j.dump(2)));  // last: its presence marks a whole output

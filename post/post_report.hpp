@@ -1,5 +1,5 @@
 #pragma once
-// Output of hbm post: results.json, results.csv, plots/*.svg and a self-contained
+// Output of hbm post: results.json, results.csv, plots/*.svg and *.png and a self-contained
 // report.html (tables + the same SVG plots inline). Everything is written into a
 // temporary folder beside the output folder and renamed into place at the end, so an
 // error leaves no partial report (docs/user-guide.md, "hbm post").

@@ -36,3 +36,10 @@ endif()
 
 # Script-driven tests (h5py, ParaView, SIGKILL) are registered in tests/scripts/scripts.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/scripts/scripts.cmake OPTIONAL)
+
+# The PNG plot tests decode PNGs with cairo (the library that writes them is librsvg, post/png_plot.cpp).
+foreach(t hbm_post_tests hbm_cli_tests)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE PkgConfig::RSVG)
+  endif()
+endforeach()
