@@ -268,6 +268,27 @@ RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, c
   return r;
 }
 
+RawSignal read_run_rotation(const fs::path& run_dir, int id, const RunUnits& units) {
+  HistoryFile h(run_dir);
+  if (!h.has("rbdout"))
+    throw std::invalid_argument(
+        fmt::format("run {}: history.h5 has no /rbdout (the deck has no *DATABASE_RBDOUT)", h.run()));
+  const std::size_t col = index_of(h, "rbdout", "ids", id, "rigid_body");
+  RawSignal r;
+  r.name = fmt::format("rigid_body {} rotation", id);
+  r.t = h.read<double>("rbdout/time");
+  for (double& x : r.t) x *= units.factor(Quantity::time);
+  std::vector<hsize_t> dims;
+  const auto q = h.read<double>("rbdout/rotation", &dims);
+  const std::size_t rows = std::min(r.t.size(), dims.empty() ? std::size_t{0} : static_cast<std::size_t>(dims[0]));
+  const std::size_t n = dims.size() > 1 ? static_cast<std::size_t>(dims[1]) : 1;
+  r.t.resize(rows);
+  r.components.assign(9, std::vector<double>(rows));
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t k = 0; k < 9; ++k) r.components[k][i] = q[(i * n + col) * 9 + k];
+  return r;
+}
+
 namespace {
 
 /// Uniform within 0.1 % of the mean step (cfc_filter's own test)?

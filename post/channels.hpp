@@ -42,6 +42,10 @@ struct RawSignal {
 /// Throws std::invalid_argument naming the run, the group and the id when it is not there.
 RawSignal read_run_signal(const std::filesystem::path& run_dir, const RunChannelSpec& spec, const RunUnits& units);
 
+/// The rotation matrix of rigid body `id` from /rbdout/rotation (global = Q body), one row-major
+/// 3 x 3 matrix per row as nine components; time in s. Throws like read_run_signal.
+RawSignal read_run_rotation(const std::filesystem::path& run_dir, int id, const RunUnits& units);
+
 /// Ids present in a history group's id dataset (e.g. "nodout", "ids"); empty when absent.
 std::vector<int> run_ids(const std::filesystem::path& run_dir, const std::string& group, const std::string& ids);
 

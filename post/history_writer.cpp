@@ -214,6 +214,17 @@ void HistoryWriter::append_nodout(const NodoutSample& s) {
   impl_->nodout.append(s.time, src, "NodoutSample");
 }
 
+void HistoryWriter::set_nodout_names(const std::vector<std::string>& names) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::set_nodout_names after finish()");
+  if (names.size() != impl_->nodout.items)
+    throw std::invalid_argument(
+        fmt::format("HistoryWriter::set_nodout_names: {} names for {} nodes", names.size(), impl_->nodout.items));
+  if (names.empty()) return;
+  h5::ErrorSilencer quiet;
+  h5::Hid g = h5::open_group(impl_->file.get(), "nodout", impl_->path);
+  h5::set_attribute(g.get(), "names", names, impl_->path);
+}
+
 void HistoryWriter::append_rbdout(const RbdoutSample& s) {
   if (impl_->finished) throw std::logic_error("HistoryWriter::append_rbdout after finish()");
   const double* src[] = {s.position, s.velocity, s.acceleration, s.angular_velocity, s.rotation};

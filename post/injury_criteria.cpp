@@ -1,4 +1,4 @@
-// Injury criteria: physics-digest §7.2 (head), §7.3 (neck), §7.4 (chest); rIRV table from issue 9.
+// Injury criteria: physics-digest §7.2 (head, head excursion), §7.3 (neck), §7.4 (chest); rIRV table from issue 9.
 #include "post/injury_criteria.hpp"
 
 #include <fmt/format.h>
@@ -11,6 +11,12 @@
 #include "post/cfc_filter.hpp"
 
 namespace hbm {
+
+namespace {
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3& v) { return std::sqrt(dot(v, v)); }
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+}  // namespace
 
 std::vector<double> resultant(std::span<const double> x, std::span<const double> y, std::span<const double> z) {
   require_same_length(x, y, "x channel", "y channel");
@@ -154,6 +160,70 @@ double bric(std::span<const double> wx, std::span<const double> wy, std::span<co
   return std::sqrt(rx * rx + ry * ry + rz * rz);
 }
 
+// ---- Head excursion (§7.2) --------------------------------------------------------
+
+ExcursionFrame checked_excursion_frame(const ExcursionFrame& f) {
+  ExcursionFrame n;
+  const std::pair<const Vec3*, Vec3*> axes[3] = {
+      {&f.forward, &n.forward}, {&f.lateral, &n.lateral}, {&f.vertical, &n.vertical}};
+  const char* names[3] = {"forward", "lateral", "vertical"};
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& a = *axes[k].first;
+    const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (!(l > 0) || !std::isfinite(l))
+      throw std::invalid_argument(fmt::format("head excursion: the {} axis is the zero vector", names[k]));
+    *axes[k].second = {a[0] / l, a[1] / l, a[2] / l};
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const Vec3 &a = *axes[i].second, &b = *axes[j].second;
+      const double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      if (std::abs(d) > 1e-6)
+        throw std::invalid_argument(fmt::format("head excursion: the {} and {} axes are not orthogonal (cosine {:.6g})",
+                                                names[i], names[j], d));
+    }
+  return n;
+}
+
+ExcursionResult head_excursion(std::span<const double> t, std::span<const Vec3> head, std::span<const Vec3> reference,
+                               std::span<const std::array<double, 9>> rotation, const ExcursionFrame& frame_in) {
+  require_time_axis(t, "head excursion");
+  if (head.size() != t.size())
+    throw std::invalid_argument(
+        fmt::format("head excursion: mismatched lengths: head has {} samples, time has {}", head.size(), t.size()));
+  if (!reference.empty() && reference.size() != t.size())
+    throw std::invalid_argument(fmt::format("head excursion: mismatched lengths: reference has {} samples, time has {}",
+                                            reference.size(), t.size()));
+  if (!rotation.empty() && rotation.size() != t.size())
+    throw std::invalid_argument(fmt::format("head excursion: mismatched lengths: rotation has {} samples, time has {}",
+                                            rotation.size(), t.size()));
+  const ExcursionFrame e = checked_excursion_frame(frame_in);
+  // Q^T p: the relative position in the reference body's axes (global at t = 0).
+  auto body = [&](std::size_t i) {
+    Vec3 p = head[i];
+    if (!reference.empty()) p = sub(p, reference[i]);
+    if (rotation.empty()) return p;
+    const auto& q = rotation[i];
+    return Vec3{q[0] * p[0] + q[3] * p[1] + q[6] * p[2], q[1] * p[0] + q[4] * p[1] + q[7] * p[2],
+                q[2] * p[0] + q[5] * p[1] + q[8] * p[2]};
+  };
+  const Vec3 p0 = body(0);
+  ExcursionResult r;
+  for (auto& s : r.series) s.resize(t.size());
+  r.forward.t = r.lateral.t = r.vertical.t = r.resultant.t = t[0];
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Vec3 d = sub(body(i), p0);
+    const double c[3] = {dot(d, e.forward), dot(d, e.lateral), dot(d, e.vertical)};
+    for (int k = 0; k < 3; ++k) r.series[static_cast<std::size_t>(k)][i] = c[k];
+    r.series[3][i] = norm(d);
+    if (c[0] > r.forward.value) r.forward = {c[0], t[i]};
+    if (std::abs(c[1]) > std::abs(r.lateral.value)) r.lateral = {c[1], t[i]};
+    if (std::abs(c[2]) > std::abs(r.vertical.value)) r.vertical = {c[2], t[i]};
+    if (r.series[3][i] > r.resultant.value) r.resultant = {r.series[3][i], t[i]};
+  }
+  return r;
+}
+
 // ---- Nij (§7.3) -------------------------------------------------------------------
 
 NijIntercepts nij_intercepts(std::string_view dummy) {
@@ -243,8 +313,6 @@ VcResult viscous_criterion(std::span<const double> t, std::span<const double> de
 // ---- Chest deflection, Rmax (§7.4) ------------------------------------------------
 
 namespace {
-double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 void require_pair(std::span<const Vec3> a, std::span<const Vec3> b) {
   if (a.size() != b.size())
     throw std::invalid_argument(fmt::format(

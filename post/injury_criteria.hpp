@@ -1,6 +1,6 @@
 #pragma once
-// Injury criteria on histories: resultant, HIC, 3 ms clip, BrIC, Nij, VC, chest
-// deflection, THOR-like Rmax and the rIRV normaliser. Formulas and constants:
+// Injury criteria on histories: resultant, HIC, 3 ms clip, BrIC, head excursion, Nij, VC,
+// chest deflection, THOR-like Rmax and the rIRV normaliser. Formulas and constants:
 // shared/reference/physics-digest.md §7.2-7.4 (each function names its section);
 // docs/theory/injury-criteria.md. Inputs in SI (s, m, N, N·m, rad/s) except
 // HIC and the clip, which take the acceleration in g.
@@ -55,6 +55,32 @@ inline constexpr BricCritical kBricAverage{66.25, 56.45, 42.87};  ///< the defau
 /// BrIC = sqrt(Σ (max|ω_k| / ω_kC)²), each axis its own channel (rad/s).
 double bric(std::span<const double> wx, std::span<const double> wy, std::span<const double> wz,
             const BricCritical& critical = kBricAverage);
+
+/// Vehicle (or seat) frame of a head excursion: forward, lateral and vertical unit axes, given by
+/// their global components at t = 0 (when the frame turns with a reference rigid body, the axes
+/// are fixed in that body, which coincides with the global axes at t = 0).
+struct ExcursionFrame {
+  Vec3 forward{1, 0, 0}, lateral{0, 1, 0}, vertical{0, 0, 1};
+};
+/// Each axis normalised; they must be mutually orthogonal (|e_i · e_j| <= 1e-6 after
+/// normalising) and non-zero, else std::invalid_argument naming the axes.
+ExcursionFrame checked_excursion_frame(const ExcursionFrame& frame);
+
+struct ExcursionPeak {
+  double value = 0, t = 0;
+};
+/// Head excursion (§7.2 [M]): e(t) = E^T [Q(t)^T p(t) - Q(0)^T p(0)], p = head - reference,
+/// Q the reference body's rotation (global = Q body; identity for a fixed frame), E the frame axes.
+/// forward: the largest e_forward (>= 0: the motion along +forward; 0 at t0); lateral and
+/// vertical: the e component of largest magnitude, with its sign; resultant: max |e|.
+struct ExcursionResult {
+  ExcursionPeak forward, lateral, vertical, resultant;
+  std::array<std::vector<double>, 4> series;  ///< e_forward, e_lateral, e_vertical, |e| per sample
+};
+/// head, reference: positions per sample (reference empty: the global origin); rotation: Q per
+/// sample, row-major (empty: the fixed frame). All the same length as t.
+ExcursionResult head_excursion(std::span<const double> t, std::span<const Vec3> head, std::span<const Vec3> reference,
+                               std::span<const std::array<double, 9>> rotation, const ExcursionFrame& frame);
 
 // ---- Neck (§7.3) ----------------------------------------------------------------
 

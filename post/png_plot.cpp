@@ -40,8 +40,8 @@ void write_png_from_svg(const std::string& svg, int width, int height, const std
   std::unique_ptr<cairo_surface_t, SurfaceDestroy> surface(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(fmt::format("{}: cairo: {}", out.string(),
-                                         cairo_status_to_string(cairo_surface_status(surface.get()))));
+    throw std::runtime_error(
+        fmt::format("{}: cairo: {}", out.string(), cairo_status_to_string(cairo_surface_status(surface.get()))));
   std::unique_ptr<cairo_t, CairoDestroy> cr(cairo_create(surface.get()));
   cairo_set_source_rgb(cr.get(), 1, 1, 1);  // white page (the SVG paints its own white rect too)
   cairo_paint(cr.get());

@@ -9,6 +9,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "post/named_points.hpp"
+
 namespace hbm::post {
 
 namespace {
@@ -112,7 +114,45 @@ CurveRef read_curve(const json& j, const std::string& key, const fs::path& file)
 std::vector<std::string> channel_names(const std::string& criterion) {
   if (criterion == "nij") return {"fx", "fz", "my"};
   if (criterion == "bric") return {"wx", "wy", "wz"};
+  if (criterion == "head_excursion") return {"head", "reference"};  // reference optional
   return {};
+}
+
+/// head_excursion's keys: frame {forward, lateral, vertical}, frame_from_reference, component.
+void read_excursion(Obj& o, CriterionConfig& c) {
+  for (const auto& [n, ch] : c.channels) {
+    if (ch.from_file() || (ch.run.source != "node" && ch.run.source != "rigid_body"))
+      o.fail(o.at(fmt::format("channels.{}.source", n)), "head_excursion takes a node or a rigid_body");
+    if (!ch.run.quantity.empty() && ch.run.quantity != "coordinates" && ch.run.quantity != "position")
+      o.fail(o.at(fmt::format("channels.{}.quantity", n)), "head_excursion reads positions (leave quantity out)");
+  }
+  if (o.has("frame")) {
+    Obj f(o.raw("frame"), o.at("frame"), o.file());
+    auto axis = [&](const std::string& k, Vec3& v) {
+      if (!f.has(k)) return;
+      const json& a = f.raw(k);
+      if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number())
+        f.fail(f.at(k), "must be [x, y, z] (global components)");
+      v = {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
+    };
+    axis("forward", c.frame.forward), axis("lateral", c.frame.lateral), axis("vertical", c.frame.vertical);
+    f.finish();
+    try {
+      c.frame = checked_excursion_frame(c.frame);
+    } catch (const std::invalid_argument& e) {
+      o.fail(o.at("frame"), e.what());
+    }
+  }
+  if (o.has("frame_from_reference")) {
+    if (!o.raw("frame_from_reference").is_boolean()) o.fail(o.at("frame_from_reference"), "must be true or false");
+    c.frame_from_reference = o.raw("frame_from_reference").get<bool>();
+    if (c.frame_from_reference &&
+        (!c.channels.count("reference") || c.channels["reference"].run.source != "rigid_body"))
+      o.fail(o.at("frame_from_reference"), "needs a rigid_body reference (its /rbdout rotation)");
+  }
+  c.component = o.str("component", "forward");
+  if (c.component != "forward" && c.component != "lateral" && c.component != "vertical" && c.component != "resultant")
+    o.fail(o.at("component"), fmt::format("'{}' (forward, lateral, vertical or resultant)", c.component));
 }
 
 CriterionConfig read_criterion(const json& j, const std::string& key, const fs::path& file) {
@@ -136,6 +176,7 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
       o.fail(o.at("channels"), fmt::format("missing ({} needs {})", c.criterion, fmt::join(names, ", ")));
     Obj ch(o.raw("channels"), o.at("channels"), file);
     for (const auto& n : names) {
+      if (!ch.has(n) && c.criterion == "head_excursion" && n == "reference") continue;  // the global origin
       if (!ch.has(n)) ch.fail(ch.at(n), "missing");
       c.channels[n] = read_channel(ch.raw(n), ch.at(n), file);
     }
@@ -199,6 +240,7 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
     c.condyle_offset = o.num("condyle_offset", 0.0);
   }
   if (c.criterion == "clip3ms" || c.criterion == "clip3ms_single") c.duration = o.num("duration", 0.003);
+  if (c.criterion == "head_excursion") read_excursion(o, c);
   o.finish();
   return c;
 }
@@ -207,7 +249,7 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
 
 const std::vector<std::string>& known_criteria() {
   static const std::vector<std::string> k{"peak",           "max",        "min", "hic15", "hic36", "clip3ms",
-                                          "clip3ms_single", "deflection", "vc",  "nij",   "bric"};
+                                          "clip3ms_single", "deflection", "vc",  "nij",   "bric",  "head_excursion"};
   return k;
 }
 
@@ -256,7 +298,17 @@ PostConfig default_post_config(const fs::path& run_dir) {
     k.channels["signal"].run = RunChannelSpec{source, {id}, quantity, "", "slave"};
     c.criteria.push_back(std::move(k));
   };
-  for (int id : run_ids(run_dir, "nodout", "ids")) add("node", id, "acceleration", fmt::format("node_{}_accel", id));
+  // Named points first (post/named_points.hpp); the other nodes' peaks are labelled by name or id.
+  const std::vector<int> named = add_named_point_criteria(run_dir, c);
+  const std::vector<int> node_ids = run_ids(run_dir, "nodout", "ids");
+  const std::vector<std::string> node_names = run_node_names(run_dir);
+  for (std::size_t i = 0; i < node_ids.size(); ++i) {
+    const int id = node_ids[i];
+    if (std::find(named.begin(), named.end(), id) != named.end()) continue;
+    std::string label = point_name(node_names[i]);
+    std::transform(label.begin(), label.end(), label.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    add("node", id, "acceleration", label.empty() ? fmt::format("node_{}_accel", id) : fmt::format("{}_accel", label));
+  }
   for (int id : run_ids(run_dir, "rbdout", "ids"))
     add("rigid_body", id, "acceleration", fmt::format("rigid_body_{}_accel", id));
   for (int id : run_ids(run_dir, "rcforc", "ids")) add("contact", id, "force", fmt::format("contact_{}_force", id));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "post/channels.hpp"
+#include "post/injury_criteria.hpp"
 #include "post/units.hpp"
 
 namespace hbm::post {
@@ -30,8 +31,10 @@ struct CurveRef {
 struct CriterionConfig {
   std::string key;        ///< where it is in the config, for messages: "criteria[2]"
   std::string name;       ///< label (default: the criterion)
-  std::string criterion;  ///< peak, max, min, hic15, hic36, clip3ms, clip3ms_single, deflection, vc, nij, bric
-  std::map<std::string, ChannelRef> channels;  ///< "signal" for one-channel criteria; nij fx fz my; bric wx wy wz
+  std::string criterion;  ///< peak, max, min, hic15, hic36, clip3ms, clip3ms_single, deflection, vc, nij, bric,
+                          ///< head_excursion
+  std::map<std::string, ChannelRef> channels;  ///< "signal" for one-channel criteria; nij fx fz my; bric wx wy wz;
+                                               ///< head_excursion head (and reference)
   int cfc = 0;                                 ///< 0 = no filter
   std::string unit;                            ///< report unit (default by quantity)
   std::optional<double> irv;                   ///< in the report unit
@@ -44,6 +47,9 @@ struct CriterionConfig {
   std::optional<double> vc_scale, vc_dc;  ///< vc constants (DC in m) instead of a dummy
   double condyle_offset = 0;              ///< nij (m)
   double duration = 0.003;                ///< clip (s)
+  ExcursionFrame frame;                   ///< head_excursion: vehicle axes (global at t = 0)
+  bool frame_from_reference = false;      ///< head_excursion: the axes turn with the reference rigid body
+  std::string component = "forward";      ///< head_excursion: forward, lateral, vertical or resultant
 };
 
 struct PostConfig {
@@ -61,9 +67,10 @@ PostConfig read_post_config(const std::filesystem::path& path);
 /// Same from JSON text (base: folder that relative file paths are resolved against).
 PostConfig parse_post_config(const std::string& text, const std::filesystem::path& path);
 
-/// Without a config: the peak resultant acceleration of every /nodout node and /rbdout body,
-/// the peak resultant force of every /rcforc interface and the peak pressure of every
-/// /abstat bag of the run, unfiltered.
+/// Without a config: the criteria of the run's named points (post/named_points.hpp), then the
+/// peak resultant acceleration of every other /nodout node and every /rbdout body, the peak
+/// resultant force of every /rcforc interface, the peak pressure of every /abstat bag and the
+/// force of every /sbtout belt element of the run, unfiltered.
 PostConfig default_post_config(const std::filesystem::path& run_dir);
 
 }  // namespace hbm::post

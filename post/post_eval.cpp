@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "post/excursion_eval.hpp"
 #include "post/injury_criteria.hpp"
 #include "post/recorded.hpp"
 
@@ -132,7 +133,11 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
   std::optional<Channel> signal;  // the single channel a test curve is compared with
   auto label = [&](const Channel& ch) { return fmt::format("{}: {}", run.label, ch.name); };
 
-  if (k == "nij" || k == "bric") {
+  if (k == "head_excursion") {
+    const auto [pu, pf] = report_unit(c, Quantity::length, true);
+    value_si = evaluate_head_excursion(c, run, cfg.units, pf, r);
+    q = Quantity::length, r.plot_unit = pu;
+  } else if (k == "nij" || k == "bric") {
     const auto names =
         k == "nij" ? std::vector<std::string>{"fx", "fz", "my"} : std::vector<std::string>{"wx", "wy", "wz"};
     std::vector<Channel> ch;

@@ -111,6 +111,19 @@ std::string results_csv(const std::vector<CriterionResult>& results) {
   return s;
 }
 
+/// The further values of a result: Nij modes; head excursion components (report unit) at their times.
+std::string details(const CriterionResult& r) {
+  std::string d;
+  for (std::size_t i = 0; i < r.extra.size(); ++i) {
+    const auto& [k, v] = r.extra[i];
+    if (k.rfind("t_", 0) == 0) continue;  // a time, shown with its value
+    d += fmt::format("{}{} {}", d.empty() ? "" : "; ", html_escape(k), num(v));
+    if (i + 1 < r.extra.size() && r.extra[i + 1].first == "t_" + k)
+      d += fmt::format(" {} at {:.4g} ms", html_escape(r.unit), 1e3 * r.extra[i + 1].second);
+  }
+  return d;
+}
+
 std::string report_html(const std::vector<RunRef>& runs, const PostConfig& config,
                         const std::vector<CriterionResult>& results, const std::vector<PlotFile>& plots) {
   std::string h =
@@ -123,13 +136,13 @@ std::string report_html(const std::vector<RunRef>& runs, const PostConfig& confi
   for (const RunRef& r : runs)
     h += fmt::format("<li><b>{}</b>: {}</li>\n", html_escape(r.label), html_escape(r.dir.string()));
   h += "</ul>\n<h2>Results</h2>\n<table>\n<tr><th>run</th><th>name</th><th>criterion</th><th>value</th><th>unit</th>"
-       "<th>time [ms]</th><th>rIRV</th><th>ISO 18571</th><th>corridor</th></tr>\n";
+       "<th>time [ms]</th><th>rIRV</th><th>ISO 18571</th><th>corridor</th><th>details</th></tr>\n";
   for (const CriterionResult& r : results) {
     std::string times;
     for (double t : r.times) times += fmt::format("{}{:.4g}", times.empty() ? "" : " – ", t * 1e3);
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td class=\"n\">{}</td><td>{}</td><td>{}</td><td class=\"n\">{}</td>"
-        "<td>{}</td><td class=\"n\">{}</td></tr>\n",
+        "<td>{}</td><td class=\"n\">{}</td><td>{}</td></tr>\n",
         html_escape(r.run), html_escape(r.name), r.criterion, num(r.value), html_escape(r.unit), times,
         r.rirv ? num(*r.rirv) : "",
         r.rating
@@ -137,7 +150,7 @@ std::string report_html(const std::vector<RunRef>& runs, const PostConfig& confi
                           r.rating->total, iso18571_grade(r.rating->total), r.rating->corridor, r.rating->phase,
                           r.rating->magnitude, r.rating->slope)
             : std::string(),
-        r.corridor_fraction ? fmt::format("{:.1f} %", 100 * *r.corridor_fraction) : std::string());
+        r.corridor_fraction ? fmt::format("{:.1f} %", 100 * *r.corridor_fraction) : std::string(), details(r));
   }
   h += "</table>\n<h2>Plots</h2>\n";
   for (const PlotFile& p : plots)

@@ -203,6 +203,9 @@ class HistoryWriter {
   HistoryWriter& operator=(const HistoryWriter&) = delete;
   void append_glstat(const GlstatSample& s);
   void append_nodout(const NodoutSample& s);
+  /// Names of the tracked nodes (*DATABASE_HISTORY_NODE_ID headings; "" for none), one per
+  /// nodout id, written as the string-list attribute /nodout@names (docs/hdf5-schema.md).
+  void set_nodout_names(const std::vector<std::string>& names);
   void append_rbdout(const RbdoutSample& s);
   void append_jntforc(const JntforcSample& s);
   void append_rcforc(const RcforcSample& s);

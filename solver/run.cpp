@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -326,6 +327,10 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   };
   HistoryWriter history(options.out_dir, tracked_ids, rigid_ids, joint_ids, contact_ids, muscles.ids(), ctl.ids(),
                         act.ids());
+  // Names of the history nodes (*DATABASE_HISTORY_NODE_ID headings): hbm post's named points.
+  if (std::any_of(model.output.history_node_headings.begin(), model.output.history_node_headings.end(),
+                  [](const std::string& h) { return !h.empty(); }))
+    history.set_nodout_names(model.output.history_node_headings);
   // Airbags: every one, by its id (/abstat, glstat interval; docs/theory/airbags.md).
   const Airbags& bags = sim.airbags();
   if (!bags.empty()) history.add_abstat(bags.ids());

@@ -17,7 +17,7 @@ struct Rgb {
 
 struct PngImage {
   int width = 0, height = 0;
-  bool signature = false;  ///< the file starts with the 8 PNG signature bytes
+  bool signature = false;   ///< the file starts with the 8 PNG signature bytes
   std::vector<Rgb> pixels;  ///< row-major, alpha composited on white
   const Rgb& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,8 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+
+#include "png_read.hpp"
 
 namespace {
 
@@ -58,7 +61,9 @@ std::string line(const char* fmt, double a, double b) {
   return l;
 }
 
-std::string pulse_deck() {
+/// named: history nodes by *DATABASE_HISTORY_NODE_ID with the named-point headings (HEAD_CG 13,
+/// SPINE_MID 11, STERNUM_MID 12) and a fixed H_POINT node 14 at (0, 400, 0).
+std::string pulse_deck(bool named = false) {
   std::ostringstream s;
   char l[256];
   s << "*KEYWORD\n*TITLE\nhbm post pulses\n*CONTROL_TERMINATION\n      40.0\n*DATABASE_BINARY_D3PLOT\n      10.0\n"
@@ -76,10 +81,12 @@ std::string pulse_deck() {
   s << "      11          0.0000        200.0000          0.0000\n      12        100.0000        200.0000          "
        "0.0000\n"
     << "      13          0.0000        300.0000          0.0000\n";
+  if (named) s << "      14          0.0000        400.0000          0.0000\n";
   s << "*ELEMENT_SOLID\n       1       1       1       2       3       4       5       6       7       8\n"
     << "       2       2      21      22      23      24      25      26      27      28\n";
   s << "*ELEMENT_MASS\n       1      11             1.0\n       2      12             1.0\n       3      13            "
        " 1.0\n";
+  if (named) s << "       4      14             1.0\n";
   const double g_mm_ms2 = kG * 1e-3;
   s << "*DEFINE_CURVE\n         1\n";
   for (int i = 0; i <= 400; ++i) {  // 0.1 ms points
@@ -98,7 +105,12 @@ std::string pulse_deck() {
   s << "*BOUNDARY_PRESCRIBED_MOTION_NODE\n        12         1         2         2       1.0\n";
   s << "*BOUNDARY_SPC_NODE\n        11         0         1         1         1\n"
     << "        12         0         0         1         1\n";
-  s << "*DATABASE_HISTORY_NODE\n        13        11        12\n*END\n";
+  if (named)
+    s << "        14         0         1         1         1\n*DATABASE_HISTORY_NODE_ID\n"
+      << "        13HEAD_CG head centre of gravity\n        11SPINE_MID\n        12STERNUM_MID, mid sternum\n"
+      << "        14H_POINT\n*END\n";
+  else
+    s << "*DATABASE_HISTORY_NODE\n        13        11        12\n*END\n";
   return s.str();
 }
 
@@ -251,6 +263,22 @@ TEST(CliPost, CriteriaOfAPrescribedPulseRunMatchTheirClosedForms) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(out / "plots")) files += e.path().extension() == ".svg";
   EXPECT_EQ(files, 7u);
+  // Each plot also as PNG (post/png_plot): the signature, the SVG's size, and the run curve's
+  // colour #1f77b4 (blue well above red) in it; every plot draws at least one run curve.
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(out / "plots")) {
+    if (e.path().extension() != ".png") continue;
+    ++pngs;
+    const hbm::test::PngImage img = hbm::test::read_png(e.path());
+    EXPECT_TRUE(img.signature) << e.path();
+    EXPECT_EQ(img.width, 720) << e.path();
+    EXPECT_EQ(img.height, 420) << e.path();
+    std::size_t blue = 0;
+    for (const auto& p : img.pixels) blue += p.b - p.r > 60;
+    EXPECT_GT(blue, 100u) << e.path();  // a curve across the plot is hundreds of pixels
+  }
+  EXPECT_EQ(pngs, 7u);
+  EXPECT_EQ(result(j, "head_hic15")["plot_png"], "plots/02_head_hic15.png");
   EXPECT_NE(html.find("test: head"), std::string::npos);  // the test curve's legend entry
   const std::string csv = slurp(out / "results.csv");
   EXPECT_EQ(csv.rfind("run,name,criterion,value,unit,time_s,", 0), 0u);
@@ -276,6 +304,100 @@ TEST(CliPost, CompareModePutsRunsOnOnePlot) {
   EXPECT_NE(svg.find(">run2: node 13 acceleration resultant</text>"), std::string::npos);
   // Two runs without --compare: refused.
   EXPECT_EQ(run("post " + (d / "run1").string() + " " + (d / "run2").string()).status, 2);
+}
+
+/// Debian's chromium (scripts/setup.sh --with-chromium), or HBM_CHROMIUM; empty when absent.
+std::string chromium() {
+  if (const char* e = std::getenv("HBM_CHROMIUM")) return e;
+  for (const char* p : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (fs::exists(p)) return p;
+  return {};
+}
+
+// The HTML report rendered by headless Chromium: the DOM it builds has one <svg> per plot, each
+// with a run curve (a polyline with points), and a screenshot of the page shows the curves.
+TEST(CliPost, ReportRendersInHeadlessChromium) {
+  const std::string browser = chromium();
+  if (browser.empty())
+    GTEST_SKIP() << "chromium is not installed (scripts/setup.sh --with-chromium); report not rendered";
+  const fs::path d = run_dir();
+  write_test_curves(d);
+  write(d / "post.json", kConfig);
+  const fs::path out = d / "chromium";
+  const Result r =
+      run("post " + (d / "run1").string() + " --config " + (d / "post.json").string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string url = "file://" + fs::absolute(out / "report.html").string();
+  const std::string flags =
+      "--headless --no-sandbox --disable-gpu --user-data-dir=" + (d / "chromium_profile").string();
+  ASSERT_EQ(std::system(("timeout 60 " + browser + " " + flags + " --dump-dom " + url + " > " +
+                         (out / "dom.html").string() + " 2>/dev/null")
+                            .c_str()),
+            0);
+  const std::string dom = slurp(out / "dom.html");
+  std::size_t svgs = 0, curves = 0;
+  for (std::size_t p = dom.find("<svg"); p != std::string::npos; p = dom.find("<svg", p + 1)) ++svgs;
+  // polylines with at least two points ("x,y x,y ..."): the run, test and corridor curves
+  for (std::size_t p = dom.find("<polyline"); p != std::string::npos; p = dom.find("<polyline", p + 1)) {
+    const std::size_t a = dom.find("points=\"", p), b = dom.find('"', a + 8);
+    if (a == std::string::npos || b == std::string::npos) continue;
+    const std::string pts = dom.substr(a + 8, b - a - 8);
+    curves += std::count(pts.begin(), pts.end(), ',') >= 2;
+  }
+  EXPECT_EQ(svgs, 7u);
+  EXPECT_GE(curves, 7u + 3u);  // one run curve a plot, and head_peak's test curve and two corridor bounds
+  EXPECT_NE(dom.find("head_hic15"), std::string::npos);
+  // Screenshot of the page (1200 x 4000 px: the tables and seven 420 px plots).
+  const fs::path shot = out / "report.png";
+  ASSERT_EQ(std::system(("timeout 60 " + browser + " " + flags +
+                         " --window-size=1200,4000 --screenshot=" + shot.string() + " " + url + " > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  const hbm::test::PngImage img = hbm::test::read_png(shot);
+  EXPECT_TRUE(img.signature);
+  EXPECT_EQ(img.width, 1200);
+  EXPECT_EQ(img.height, 4000);
+  std::size_t blue = 0, ink = 0;
+  for (const auto& p : img.pixels) blue += p.b - p.r > 60, ink += p.r < 200 || p.g < 200 || p.b < 200;
+  // Seven plots with a run curve of some hundreds of pixels each, and text and grid lines.
+  EXPECT_GT(blue, 7u * 300u);
+  EXPECT_GT(ink, 20000u);
+  std::printf("measured: chromium DOM %zu svg, %zu curves; screenshot %zu curve pixels, %zu inked\n", svgs, curves,
+              blue, ink);
+}
+
+// A deck whose history nodes are named (*DATABASE_HISTORY_NODE_ID headings, the naming contract of
+// docs/user-guide.md): `hbm post RUN` without --config gives the head, excursion and chest criteria.
+TEST(CliPost, NamedPointsGiveDefaultCriteriaWithoutAConfig) {
+  const fs::path d = run_dir();
+  write(d / "named.k", pulse_deck(true));
+  const Result s = run("solve " + (d / "named.k").string() + " --out " + (d / "named").string() + " -q");
+  ASSERT_EQ(s.status, 0) << s.out;
+  const Result r = run("post " + (d / "named").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(d / "named" / "post" / "results.json"));
+  const double T = kT * 1e-3;
+  EXPECT_NEAR(result(j, "head_hic15", "named")["value"].get<double>() / half_sine_hic(kA, T, 0.015) - 1, 0,
+              1e-3);  // as in CriteriaOfAPrescribedPulseRunMatchTheirClosedForms
+  EXPECT_NEAR(result(j, "head_accel", "named")["value"].get<double>(), kA, 2e-3);
+  EXPECT_NEAR(result(j, "chest_deflection_mid", "named")["value"].get<double>(), kD, 3e-3);
+  // Head excursion of node 13 from rest under a = A sin(π t / T) (0 after T), relative to the fixed
+  // H_POINT: x(t) = (A T / π)(t - (T / π) sin(π t / T)) up to T, then x(T) + (2 A T / π)(t - T).
+  const auto he = result(j, "head_excursion", "named");
+  const double t = he["time_s"][0].get<double>() * 1e3, Amm = kA * kG * 1e-3;  // ms, mm/ms²
+  const double x = t <= kT ? Amm * kT / kPi * (t - kT / kPi * std::sin(kPi * t / kT))
+                           : Amm * kT * kT / kPi + 2 * Amm * kT / kPi * (t - kT);
+  EXPECT_NEAR(t, 40, 0.05);  // the last output step: the head moves forward to the end
+  // The load curve is the sine's chords at h = 0.1 ms: on each interval they lie below it by
+  // A sin (π/T)² (s - t_k)(t_k+1 - s) / 2, on average (π h / T)² / 12 = 9.1e-6 of the sine, so the
+  // deck's head travels x (1 - (π h / T)² / 12) (3.4e-3 mm less at 40 ms). Tolerance 5e-4 mm:
+  // linear resampling of 0.05 ms steps, A h² / 8 = 2.5e-4 mm, and the chords' O(h⁴) remainder.
+  const double chords = 1 - std::pow(kPi * 0.1 / kT, 2) / 12;
+  EXPECT_NEAR(he["value"].get<double>(), x * chords, 5e-4);
+  EXPECT_EQ(he["unit"], "mm");
+  EXPECT_NEAR(he["extra"]["lateral"].get<double>(), 0, 1e-9);  // no y or z motion: exact zeros
+  std::printf("measured: named run head excursion %.5f mm at %.4f ms (closed %.5f, with the chords %.5f)\n",
+              he["value"].get<double>(), t, x, x * chords);
 }
 
 // Bad input: exit 2, the message names what is wrong, and no output folder is left (not even a partial one).

@@ -43,13 +43,13 @@ TEST(PostPlot, PngTwinOfTheSvgHasTheCurvesAxesAndText) {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const Rgb& c = img.at(x, y);
-      const bool inside = x > x0 + 1 && x < x1 - 1 && y > y0 + 1 && y < y1 - 1;  // inside the frame line
+      const bool inside = x > x0 + 1 && x < x1 - 1 && y > y0 + 1 && y < y1 - 1;   // inside the frame line
       const bool outside = x < x0 - 3 || x > x1 + 3 || y < y0 - 3 || y > y1 + 3;  // anti-aliasing of the clip edge
       if (run_blue(c) && inside) ++blue_in;
       if (run_blue(c) && outside) ++blue_out;
       if (dark(c) && inside) ++dark_in;
-      if (dark(c) && x < x0 - 2) ++text_left;                      // y tick labels and the y axis title
-      if (dark(c) && y < y0 - 2) ++text_top;                       // the title
+      if (dark(c) && x < x0 - 2) ++text_left;                        // y tick labels and the y axis title
+      if (dark(c) && y < y0 - 2) ++text_top;                         // the title
       if (dark(c) && y > y1 + 2 && x > x0 && x < x1) ++text_bottom;  // x tick labels and the x axis title
     }
   // The half sine spans the plot's width (640 px columns) once: at least one blue pixel a column.
