@@ -307,7 +307,10 @@ PostConfig default_post_config(const fs::path& run_dir) {
     if (std::find(named.begin(), named.end(), id) != named.end()) continue;
     std::string label = point_name(node_names[i]);
     std::transform(label.begin(), label.end(), label.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    add("node", id, "acceleration", label.empty() ? fmt::format("node_{}_accel", id) : fmt::format("{}_accel", label));
+    std::string name = label.empty() ? fmt::format("node_{}_accel", id) : fmt::format("{}_accel", label);
+    for (const auto& k : c.criteria)
+      if (k.name == name) name = fmt::format("{}_{}_accel", label, id);  // two nodes of one name
+    add("node", id, "acceleration", name);
   }
   for (int id : run_ids(run_dir, "rbdout", "ids"))
     add("rigid_body", id, "acceleration", fmt::format("rigid_body_{}_accel", id));

@@ -201,10 +201,10 @@ TEST(CliPost, CriteriaOfAPrescribedPulseRunMatchTheirClosedForms) {
   // Peak: 80 g at 15 ms.
   const auto peak = result(j, "head_peak");
   EXPECT_EQ(peak["unit"], "g");
-  // Tolerance 2e-3 g: sum of the bounds 6.6e-4 g = output samples 0.05 ms apart, linear
+  // Tolerance 2e-3 g: sum of the bounds 1.6e-3 g = output samples 0.05 ms apart, linear
   // between them, A (π h / T)² / 8 = 2.7e-4 g, twice (resampling, and the sample nearest the
-  // peak, A (π h / 2T)² / 2 = 2.7e-4 g), and the load curve's 0.1 ms points, 1.1e-4 g; CFC 1000
-  // passes 16.7 Hz with a gain 1 - 4e-9.
+  // peak, A (π h / 2T)² / 2 = 2.7e-4 g), and the load curve's chords between its 0.1 ms points,
+  // A (π 0.1 / T)² / 8 = 1.1e-3 g; CFC 1000 passes 16.7 Hz with a gain 1 - 4e-9.
   EXPECT_NEAR(peak["value"].get<double>(), kA, 2e-3);
   EXPECT_NEAR(peak["time_s"][0].get<double>(), 0.015, 5e-5);  // one output step
   // HIC15: a 15 ms window is below the free optimum 0.670 T, so the centred 15 ms window.

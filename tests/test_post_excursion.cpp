@@ -345,7 +345,26 @@ TEST(PostNamedPoints, DefaultCriteriaFromTheNamedNodesOfARun) {
   const PostConfig c = default_post_config(coarse);
   EXPECT_EQ(c.criteria[0].name, "head_accel_unfiltered");
   EXPECT_EQ(c.criteria[0].cfc, 0);
-  fs::remove_all(dir), fs::remove_all(plain), fs::remove_all(coarse);
+  // Names outside the contract label the plain peaks; a second node of one name adds its id
+  // (examples/default.k names two nodes "tissue ...").
+  const fs::path twice = temp_dir("twice");
+  write_run(twice,
+            {{1, "tissue top",
+              [](double) {
+                return Vec3{0, 0, 0};
+              },
+              nullptr},
+             {2, "Tissue mid",
+              [](double) {
+                return Vec3{0, 0, 0};
+              },
+              nullptr}},
+            0.05, 1);
+  const PostConfig tw = default_post_config(twice);
+  ASSERT_EQ(tw.criteria.size(), 2u);
+  EXPECT_EQ(tw.criteria[0].name, "tissue_accel");
+  EXPECT_EQ(tw.criteria[1].name, "tissue_2_accel");
+  fs::remove_all(dir), fs::remove_all(plain), fs::remove_all(coarse), fs::remove_all(twice);
 }
 
 }  // namespace
