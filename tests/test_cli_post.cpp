@@ -306,9 +306,10 @@ TEST(CliPost, CompareModePutsRunsOnOnePlot) {
   EXPECT_EQ(run("post " + (d / "run1").string() + " " + (d / "run2").string()).status, 2);
 }
 
-/// Debian's chromium (scripts/setup.sh --with-chromium), or HBM_CHROMIUM; empty when absent.
+/// Debian's chromium (scripts/setup.sh --with-chromium), or the browser HBM_CHROMIUM names (only
+/// that one, when set); empty when absent.
 std::string chromium() {
-  if (const char* e = std::getenv("HBM_CHROMIUM")) return e;
+  if (const char* e = std::getenv("HBM_CHROMIUM")) return fs::exists(e) ? std::string(e) : std::string();
   for (const char* p : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
     if (fs::exists(p)) return p;
   return {};
