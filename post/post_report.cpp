@@ -10,6 +10,7 @@
 
 #include "hbm/version.hpp"
 #include "post/file_util.hpp"
+#include "post/png_plot.hpp"
 #include "post/svg_plot.hpp"
 
 namespace hbm::post {
@@ -44,6 +45,7 @@ std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) :
 /// Plots, one per criterion: every run's curves, test and corridor curves of the first run.
 struct PlotFile {
   std::string stem, svg, title;
+  int width = 0, height = 0;  ///< px, of the SVG and of its PNG twin
 };
 std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<CriterionResult>& results) {
   std::vector<PlotFile> plots;
@@ -76,11 +78,12 @@ std::vector<PlotFile> make_plots(const PostConfig& config, const std::vector<Cri
       p.title += fmt::format(" = {:.5g} {}", value, value_unit == "1" ? "" : value_unit);
     }
     p.id = file_stem(i, config.criteria[i].name);
-    plots.push_back({p.id, render_svg(p), p.title});
+    plots.push_back({p.id, render_svg(p), p.title, p.width, p.height});
   }
   return plots;
 }
 
+/// plot: the plot's file stem (empty: none).
 json result_json(const CriterionResult& r, const std::string& plot) {
   json j{{"run", r.run},     {"name", r.name}, {"criterion", r.criterion},
          {"value", r.value}, {"unit", r.unit}, {"time_s", r.times}};
@@ -92,7 +95,7 @@ json result_json(const CriterionResult& r, const std::string& plot) {
                      {"shift_samples", r.rating->shift}};
   if (r.corridor_fraction) j["corridor_fraction"] = *r.corridor_fraction;
   for (const auto& [k, v] : r.extra) j["extra"][k] = v;
-  if (!plot.empty()) j["plot"] = plot;
+  if (!plot.empty()) j["plot"] = fmt::format("plots/{}.svg", plot), j["plot_png"] = fmt::format("plots/{}.png", plot);
   return j;
 }
 
@@ -108,6 +111,19 @@ std::string results_csv(const std::vector<CriterionResult>& results) {
   return s;
 }
 
+/// The further values of a result: Nij modes; head excursion components (report unit) at their times.
+std::string details(const CriterionResult& r) {
+  std::string d;
+  for (std::size_t i = 0; i < r.extra.size(); ++i) {
+    const auto& [k, v] = r.extra[i];
+    if (k.rfind("t_", 0) == 0) continue;  // a time, shown with its value
+    d += fmt::format("{}{} {}", d.empty() ? "" : "; ", html_escape(k), num(v));
+    if (i + 1 < r.extra.size() && r.extra[i + 1].first == "t_" + k)
+      d += fmt::format(" {} at {:.4g} ms", html_escape(r.unit), 1e3 * r.extra[i + 1].second);
+  }
+  return d;
+}
+
 std::string report_html(const std::vector<RunRef>& runs, const PostConfig& config,
                         const std::vector<CriterionResult>& results, const std::vector<PlotFile>& plots) {
   std::string h =
@@ -120,13 +136,13 @@ std::string report_html(const std::vector<RunRef>& runs, const PostConfig& confi
   for (const RunRef& r : runs)
     h += fmt::format("<li><b>{}</b>: {}</li>\n", html_escape(r.label), html_escape(r.dir.string()));
   h += "</ul>\n<h2>Results</h2>\n<table>\n<tr><th>run</th><th>name</th><th>criterion</th><th>value</th><th>unit</th>"
-       "<th>time [ms]</th><th>rIRV</th><th>ISO 18571</th><th>corridor</th></tr>\n";
+       "<th>time [ms]</th><th>rIRV</th><th>ISO 18571</th><th>corridor</th><th>details</th></tr>\n";
   for (const CriterionResult& r : results) {
     std::string times;
     for (double t : r.times) times += fmt::format("{}{:.4g}", times.empty() ? "" : " – ", t * 1e3);
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td class=\"n\">{}</td><td>{}</td><td>{}</td><td class=\"n\">{}</td>"
-        "<td>{}</td><td class=\"n\">{}</td></tr>\n",
+        "<td>{}</td><td class=\"n\">{}</td><td>{}</td></tr>\n",
         html_escape(r.run), html_escape(r.name), r.criterion, num(r.value), html_escape(r.unit), times,
         r.rirv ? num(*r.rirv) : "",
         r.rating
@@ -134,12 +150,12 @@ std::string report_html(const std::vector<RunRef>& runs, const PostConfig& confi
                           r.rating->total, iso18571_grade(r.rating->total), r.rating->corridor, r.rating->phase,
                           r.rating->magnitude, r.rating->slope)
             : std::string(),
-        r.corridor_fraction ? fmt::format("{:.1f} %", 100 * *r.corridor_fraction) : std::string());
+        r.corridor_fraction ? fmt::format("{:.1f} %", 100 * *r.corridor_fraction) : std::string(), details(r));
   }
   h += "</table>\n<h2>Plots</h2>\n";
   for (const PlotFile& p : plots)
-    h += fmt::format("<figure>\n{}<figcaption>{} (plots/{}.svg)</figcaption>\n</figure>\n", p.svg, html_escape(p.title),
-                     p.stem);
+    h += fmt::format("<figure>\n{}<figcaption>{} (plots/{}.svg, plots/{}.png)</figcaption>\n</figure>\n", p.svg,
+                     html_escape(p.title), p.stem, p.stem);
   h += "</body>\n</html>\n";
   return h;
 }
@@ -170,10 +186,13 @@ std::size_t write_post_outputs(const fs::path& out_in, const std::vector<RunRef>
     for (const CriterionResult& r : results) {
       std::string plot;
       for (const PlotFile& p : plots)
-        if (p.stem == file_stem(r.index, config.criteria[r.index].name)) plot = fmt::format("plots/{}.svg", p.stem);
+        if (p.stem == file_stem(r.index, config.criteria[r.index].name)) plot = p.stem;
       j["results"].push_back(result_json(r, plot));
     }
-    for (const PlotFile& p : plots) write_text(tmp / "plots" / fmt::format("{}.svg", p.stem), p.svg);
+    for (const PlotFile& p : plots) {
+      write_text(tmp / "plots" / fmt::format("{}.svg", p.stem), p.svg);
+      write_png_from_svg(p.svg, p.width, p.height, tmp / "plots" / fmt::format("{}.png", p.stem));
+    }
     write_text(tmp / "results.csv", results_csv(results));
     write_text(tmp / "report.html", report_html(runs, config, results, plots));
     write_text(tmp / "results.json", fmt::format("{}\n", j.dump(2)));  // last: its presence marks a whole output
