@@ -1,7 +1,10 @@
 // *DATABASE_BINARY_D3PLOT, *DATABASE_GLSTAT, *DATABASE_NODOUT,
-// *DATABASE_JNTFORC, *DATABASE_RBDOUT,
-// *DATABASE_HISTORY_NODE(_ID/_SET), and the output-only keywords that are
-// read and ignored.
+// *DATABASE_JNTFORC, *DATABASE_RBDOUT, *DATABASE_ELOUT,
+// *DATABASE_HISTORY_NODE(_ID/_SET), *DATABASE_HISTORY_BEAM / _DISCRETE /
+// _SOLID / _SHELL (_ID/_SET), and the output-only keywords that are read and
+// ignored.
+
+#include <fmt/format.h>
 
 #include <algorithm>
 
@@ -45,14 +48,46 @@ constexpr Field kHistory[] = {{"id1", 10}, {"id2", 10}, {"id3", 10}, {"id4", 10}
                               {"id5", 10}, {"id6", 10}, {"id7", 10}, {"id8", 10}};
 constexpr Field kHistoryId[] = {{"id", 10}};
 
-// *DATABASE_HISTORY_BEAM(_SET) / _DISCRETE(_SET): ID1-ID8 per row (element or set ids).
-void read_history_elements(Keyword& kw, bool beam, bool set) {
+// *DATABASE_ELOUT: DT BINARY LCUR IOOPT OPTION1-4. BINARY and IOOPT choose file
+// formats (history.h5 holds /elout); OPTION1-4 (extra history variables per
+// point) are not written.
+constexpr Field kElout[] = {{"dt", 10},      {"binary", 10},  {"lcur", 10},    {"ioopt", 10},
+                            {"option1", 10}, {"option2", 10}, {"option3", 10}, {"option4", 10}};
+
+void read_elout(Keyword& kw) {
+  const auto l = kw.block.next_card();
+  if (!l) return;
+  const Card c(kw, *l, kElout);
+  kw.ctx.model.output.elout_dt = c.real(0);
+  if (c.real(0) < 0.0) c.error(0, "DT must be >= 0");
+  if (c.integer(2) != 0) kw.ctx.warn(kw.ref(l->number), "LCUR ignored: /elout every DT");
+  for (std::size_t k = 4; k < 8; ++k)
+    if (c.integer(k) != 0)
+      kw.ctx.warn(kw.ref(l->number), fmt::format("{} ignored: /elout holds no extra history variables",
+                                                 k == 4 ? "OPTION1" : k == 5 ? "OPTION2" : k == 6 ? "OPTION3" : "OPTION4"));
+}
+
+using HistoryKind = ElementHistoryRaw::Kind;
+
+// *DATABASE_HISTORY_BEAM / _DISCRETE / _SOLID / _SHELL (_SET): ID1-ID8 per row
+// (element or set ids); _ID: one element id and a heading (not kept) per row.
+void read_history_elements(Keyword& kw, HistoryKind kind, bool set) {
   while (const auto l = kw.block.next_row()) {
+    if (kw.id) {  // a comma only counts inside the id field (the heading may hold commas)
+      const std::string_view t = l->text;
+      const std::size_t comma = t.find(',');
+      const std::size_t split = comma < 10 ? comma : std::min<std::size_t>(10, t.size());
+      const Card c(kw, Line{t.substr(0, split), l->number}, kHistoryId);
+      const int id = c.id(0, IdKind::element);
+      if (id <= 0) c.error(0, "missing element id");
+      else kw.ctx.pending.element_history.push_back({kind, false, id, kw.ref(l->number), 0});
+      continue;
+    }
     const Card c(kw, *l, kHistory);
     for (std::size_t i = 0; i < c.size(); ++i) {
       const int id = c.id(i, set ? IdKind::set : IdKind::element);
       if (id < 0) c.error(i, "id must be positive");
-      if (id > 0) kw.ctx.pending.element_history.push_back({beam, set, id, kw.ref(l->number)});
+      if (id > 0) kw.ctx.pending.element_history.push_back({kind, set, id, kw.ref(l->number), static_cast<int>(i)});
     }
   }
 }
@@ -87,13 +122,12 @@ constexpr std::string_view kOutputOnly[] = {
     "DATABASE_EXTENT_BINARY",    "DATABASE_BINARY_D3THDT",      "DATABASE_BINARY_D3DUMP",
     "DATABASE_BINARY_RUNRSF",    "DATABASE_BINARY_INTFOR",      "DATABASE_BINARY_D3DRLF",
     "DATABASE_MATSUM",           "DATABASE_RCFORC",             "DATABASE_SLEOUT",
-    "DATABASE_ELOUT",            "DATABASE_SBTOUT",             "DATABASE_ABSTAT",
+    "DATABASE_SBTOUT",             "DATABASE_ABSTAT",
     "DATABASE_DEFORC",             "DATABASE_SPCFORC",
     "DATABASE_BNDOUT",           "DATABASE_RWFORC",             "DATABASE_NCFORC",
     "DATABASE_GCEOUT",
     "DATABASE_SWFORC",           "DATABASE_DEMASSFLOW",         "DATABASE_FORMAT",
-    "DATABASE_HISTORY_SOLID",    "DATABASE_HISTORY_SOLID_SET",  "DATABASE_HISTORY_SHELL",
-    "DATABASE_HISTORY_SHELL_SET", "DATABASE_HISTORY_TSHELL",
+    "DATABASE_HISTORY_TSHELL",
     "DATABASE_HISTORY_TSHELL_SET",
 };
 
@@ -108,10 +142,22 @@ void register_output_cards(Registry& r) {
   r.add({"DATABASE_RBDOUT", [](Keyword& kw) { read_ascii_into(kw, kw.ctx.model.rigid.rbdout_dt); }, kLengthFree});
   r.add({"DATABASE_HISTORY_NODE", [](Keyword& kw) { read_history_node(kw, false); }, kIdOption | kLengthFree});
   r.add({"DATABASE_HISTORY_NODE_SET", [](Keyword& kw) { read_history_node(kw, true); }, kLengthFree});
-  r.add({"DATABASE_HISTORY_BEAM", [](Keyword& kw) { read_history_elements(kw, true, false); }, kLengthFree});
-  r.add({"DATABASE_HISTORY_BEAM_SET", [](Keyword& kw) { read_history_elements(kw, true, true); }, kLengthFree});
-  r.add({"DATABASE_HISTORY_DISCRETE", [](Keyword& kw) { read_history_elements(kw, false, false); }, kLengthFree});
-  r.add({"DATABASE_HISTORY_DISCRETE_SET", [](Keyword& kw) { read_history_elements(kw, false, true); }, kLengthFree});
+  r.add({"DATABASE_ELOUT", read_elout, kLengthFree});
+  // history.h5 /elout (solids, shells); beams and discretes: /muscles (solver/muscle_output.hpp).
+  constexpr auto kId = static_cast<std::uint8_t>(kIdOption | kLengthFree);
+  r.add({"DATABASE_HISTORY_BEAM", [](Keyword& kw) { read_history_elements(kw, HistoryKind::beam, false); }, kId});
+  r.add({"DATABASE_HISTORY_BEAM_SET", [](Keyword& kw) { read_history_elements(kw, HistoryKind::beam, true); },
+         kLengthFree});
+  r.add({"DATABASE_HISTORY_DISCRETE", [](Keyword& kw) { read_history_elements(kw, HistoryKind::discrete, false); },
+         kLengthFree});
+  r.add({"DATABASE_HISTORY_DISCRETE_SET",
+         [](Keyword& kw) { read_history_elements(kw, HistoryKind::discrete, true); }, kLengthFree});
+  r.add({"DATABASE_HISTORY_SOLID", [](Keyword& kw) { read_history_elements(kw, HistoryKind::solid, false); }, kId});
+  r.add({"DATABASE_HISTORY_SOLID_SET", [](Keyword& kw) { read_history_elements(kw, HistoryKind::solid, true); },
+         kLengthFree});
+  r.add({"DATABASE_HISTORY_SHELL", [](Keyword& kw) { read_history_elements(kw, HistoryKind::shell, false); }, kId});
+  r.add({"DATABASE_HISTORY_SHELL_SET", [](Keyword& kw) { read_history_elements(kw, HistoryKind::shell, true); },
+         kLengthFree});
   for (std::string_view name : kOutputOnly) r.add({name, nullptr, kIgnored | kLengthFree});
 }
 

@@ -1,4 +1,4 @@
-// *SET_NODE_LIST, *SET_PART_LIST, *SET_BEAM, *SET_DISCRETE (each with _GENERATE and _TITLE) and
+// *SET_NODE_LIST, *SET_PART_LIST, *SET_BEAM, *SET_DISCRETE, *SET_SOLID (each with _GENERATE and _TITLE) and
 // *SET_SEGMENT. Members stay deck ids until resolution.
 
 #include "decks/card.hpp"
@@ -90,6 +90,10 @@ void read_element_set(Keyword& kw, bool generate, bool beam) {
            beam ? ctx.pending.beam_sets : ctx.pending.discrete_sets);
 }
 
+void read_solid_set(Keyword& kw, bool generate) {
+  read_set(kw, generate, IdKind::element, &ElementSet::elements, kw.ctx.model.solid_sets, kw.ctx.pending.solid_sets);
+}
+
 void read_part_set(Keyword& kw, bool generate) {
   read_set(kw, generate, IdKind::part, &PartSet::parts, kw.ctx.model.part_sets, kw.ctx.pending.part_sets);
 }
@@ -138,6 +142,8 @@ void register_set_cards(Registry& r) {
   r.add({"SET_DISCRETE", [](Keyword& kw) { read_element_set(kw, false, false); }, flags});
   r.add({"SET_DISCRETE_GENERATE", [](Keyword& kw) { read_element_set(kw, true, false); }, flags});
   r.add({"SET_SEGMENT", read_segment_set, flags});
+  r.add({"SET_SOLID", [](Keyword& kw) { read_solid_set(kw, false); }, flags});
+  r.add({"SET_SOLID_GENERATE", [](Keyword& kw) { read_solid_set(kw, true); }, flags});
 }
 
 }  // namespace hbm::deck

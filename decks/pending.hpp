@@ -161,11 +161,14 @@ struct HistoryRaw {
 };
 
 /// One id of *DATABASE_HISTORY_BEAM(_SET) / _DISCRETE(_SET).
+/// *DATABASE_HISTORY_BEAM / _DISCRETE / _SOLID / _SHELL (_SET, _ID): one id.
 struct ElementHistoryRaw {
-  bool beam = true;  ///< beam, else discrete
+  enum class Kind : std::uint8_t { beam, discrete, solid, shell };
+  Kind kind = Kind::beam;
   bool set = false;
   int id = 0;
   Ref ref;
+  int field = 0;  ///< 0-based position on its card (ID1..ID8)
 };
 
 /// Set and part-set ids of a *DATABASE_CROSS_SECTION_*, parallel to Model::output.cross_sections.
@@ -233,7 +236,7 @@ struct Pending {
   std::vector<HistoryRaw> history;
   std::vector<ElementHistoryRaw> element_history;
   std::vector<CrossSectionRaw> cross_sections;
-  std::vector<SetRaw> beam_sets, discrete_sets;
+  std::vector<SetRaw> beam_sets, discrete_sets, solid_sets;
   std::vector<Ref> curve_refs, table_refs;
   /// *DEFINE_TABLE_2D curve ids (one per value) by table index, resolved after all curves are read.
   struct Table2dCurves {

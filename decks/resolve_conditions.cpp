@@ -191,18 +191,42 @@ void resolve_output(Resolver& r) {
       }
   }
   for (const ElementHistoryRaw& h : p.element_history) {
-    std::vector<int>& out = h.beam ? m.output.history_beams : m.output.history_discretes;
-    const char* kind = h.beam ? "beam" : "discrete";
+    using K = ElementHistoryRaw::Kind;
+    const int k = static_cast<int>(h.kind);
+    std::vector<int>* outs[4] = {&m.output.history_beams, &m.output.history_discretes, &m.output.history_solids,
+                                 &m.output.history_shells};
+    std::vector<int>& out = *outs[k];
+    static constexpr const char* kKind[4] = {"beam", "discrete", "solid", "shell"};
+    static constexpr const char* kSetKeyword[4] = {"*SET_BEAM", "*SET_DISCRETE", "*SET_SOLID", "*SET_SHELL"};
+    const char* kind = kKind[k];
+    const std::string field = fmt::format("id{}", h.field + 1);
     if (!h.set) {
-      const int e = (h.beam ? r.beam_elements : r.discrete_elements).find(h.id);
-      if (e < 0) r.ctx.error_at(h.ref, "id1", fmt::format("{} element {} is not defined", kind, h.id));
+      const IdMap* maps[4] = {&r.beam_elements, &r.discrete_elements, &r.elements, &r.shell_elements};
+      const int e = maps[k]->find(h.id);
+      if (e < 0) r.ctx.error_at(h.ref, field, fmt::format("{} element {} is not defined", kind, h.id));
       else out.push_back(e);
       continue;
     }
-    const auto& sets = h.beam ? m.beam_sets : m.discrete_sets;
-    const auto s = std::find_if(sets.begin(), sets.end(), [&](const ElementSet& es) { return es.id == h.id; });
-    if (s == sets.end()) r.ctx.error_at(h.ref, "id1", fmt::format("{} element set {} is not defined", kind, h.id));
-    else out.insert(out.end(), s->elements.begin(), s->elements.end());
+    // Beam, discrete and solid sets are ElementSets; shell sets ShellSets (same members field).
+    auto members = [&](auto& sets) -> const std::vector<int>* {
+      const auto s = std::find_if(sets.begin(), sets.end(), [&](const auto& es) { return es.id == h.id; });
+      return s == sets.end() ? nullptr : &s->elements;
+    };
+    const std::vector<int>* s = h.kind == K::beam       ? members(m.beam_sets)
+                                : h.kind == K::discrete ? members(m.discrete_sets)
+                                : h.kind == K::solid    ? members(m.solid_sets)
+                                                        : members(m.shell_sets);
+    if (!s) {
+      // Name the set kind that does hold this id, if any (a set of the wrong kind).
+      std::string other;
+      const std::vector<int>* found[4] = {members(m.beam_sets), members(m.discrete_sets), members(m.solid_sets),
+                                          members(m.shell_sets)};
+      for (int j = 0; j < 4; ++j)
+        if (j != k && found[j]) other = fmt::format(" (set {} is a {})", h.id, kSetKeyword[j]);
+      r.ctx.error_at(h.ref, field, fmt::format("{} element set {} is not defined{}", kind, h.id, other));
+    } else {
+      out.insert(out.end(), s->begin(), s->end());
+    }
   }
   m.output.d3plot_curve = r.curve(p.d3plot_lcdt, p.d3plot_ref, "lcdt", true);
   if (p.d3plot_npltc > 0) {

@@ -58,6 +58,9 @@ void resolve_sets(Resolver& r) {
   for (std::size_t i = 0; i < m.discrete_sets.size(); ++i)
     expand(r, m.discrete_sets[i].elements, p.discrete_sets[i], r.discrete_elements, discrete_mark, "discrete element",
            "e1");
+  std::vector<char> solid_mark(m.solid_sets.empty() ? 0 : m.solids.size(), 0);
+  for (std::size_t i = 0; i < m.solid_sets.size(); ++i)
+    expand(r, m.solid_sets[i].elements, p.solid_sets[i], r.elements, solid_mark, "solid element", "k1");
   static constexpr const char* kField[4] = {"n1", "n2", "n3", "n4"};
   for (std::size_t i = 0; i < m.segment_sets.size(); ++i) {
     auto& segs = m.segment_sets[i].segments;

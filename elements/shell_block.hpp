@@ -104,6 +104,12 @@ class ShellBlock final : public ShellLikeBlock {
   const typename Law::State& point_state(int e, int k) const { return state_[static_cast<std::size_t>(e) * p_.nip + k]; }
   const Law& law() const { return law_; }
 
+  int points() const override { return p_.nip; }
+  void point_values(int e, double* stress, double* plastic) const override {
+    const std::size_t k = static_cast<std::size_t>(e) * p_.nip;
+    shell_point_values(law_, &sigma_[k * shell::kStressComponents], &state_[k], p_.nip, stress, plastic);
+  }
+
   /// Largest von Mises stress (plane stress part) over the thickness points.
   void output(std::vector<double>& value) const override { von_mises_max(sigma_, p_.nip, value); }
   const char* output_name() const override { return "von_mises_max"; }

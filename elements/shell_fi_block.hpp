@@ -112,6 +112,13 @@ class ShellFiBlock final : public ShellLikeBlock {
   }
   const Law& law() const { return law_; }
 
+  /// 4 in-plane points x NIP (point major, bottom first), co-rotational.
+  int points() const override { return shell::kFiPoints * p_.nip; }
+  void point_values(int e, double* stress, double* plastic) const override {
+    const std::size_t k = static_cast<std::size_t>(e) * shell::kFiPoints * p_.nip;
+    shell_point_values(law_, &sigma_[k * shell::kStressComponents], &state_[k], points(), stress, plastic);
+  }
+
   /// Largest von Mises stress (plane stress part) over the 4 x NIP points.
   std::vector<std::string> output_names() const override { return resultant_names(); }
   void outputs(std::vector<std::vector<double>>& values) const override {

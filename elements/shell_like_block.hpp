@@ -105,6 +105,20 @@ class ShellLikeBlock : public StructuralBlock {
       }
   }
 
+  /// point_values of `n` consecutive points: stored stresses (5 per point: xx yy xy yz zx,
+  /// co-rotational) widened to 6 (zz = 0), and the law's plastic strain.
+  template <class Law, class State>
+  static void shell_point_values(const Law& law, const double* sigma, const State* state, int n, double* stress,
+                                 double* plastic) {
+    for (int k = 0; k < n; ++k) {
+      const double* s = &sigma[static_cast<std::size_t>(k) * shell::kStressComponents];
+      const double v[6] = {s[0], s[1], 0.0, s[2], s[3], s[4]};
+      for (int c = 0; c < 6; ++c) stress[6 * k + c] = v[c];
+      if constexpr (requires { law.plastic_strain(state[k]); }) plastic[k] = law.plastic_strain(state[k]);
+      else plastic[k] = 0.0;
+    }
+  }
+
   std::vector<double> t_;  ///< thickness per element (current, with the thickness update)
 };
 

@@ -51,6 +51,13 @@ class SolidBlock : public ElementBlock {
                       std::vector<double>& history) const = 0;
   virtual std::vector<std::string> history_names() const = 0;
 
+  /// Integration points per element (history.h5 /elout).
+  virtual int points() const = 0;
+  /// Cauchy stress (6 per point: xx yy zz xy yz zx, global axes) and effective plastic
+  /// strain (1 per point) of block-local element e, into stress[6 points()] and
+  /// plastic[points()]. Output times only (solver/element_output.cpp), never in the element pass.
+  virtual void point_values(int e, double* stress, double* plastic) const = 0;
+
   /// Reference density of the block's material.
   virtual double density() const = 0;
   /// rho*c^2 of the undeformed material, for the initial step estimate.

@@ -33,6 +33,16 @@ class SolidBlockStorage : public SolidBlock {
     output_points<Law, NP>(law_, stress_, state_, stress, plastic, history);
   }
   std::vector<std::string> history_names() const override { return law_history_names<Law>(); }
+  int points() const override { return NP; }
+  void point_values(int e, double* stress, double* plastic) const override {
+    for (int p = 0; p < NP; ++p) {
+      const std::size_t k = static_cast<std::size_t>(e) * NP + p;
+      const Sym6& s = stress_[k];
+      const double v[6] = {s.xx, s.yy, s.zz, s.xy, s.yz, s.zx};
+      for (int c = 0; c < 6; ++c) stress[6 * p + c] = v[c];
+      plastic[p] = law_.plastic_strain(state_[k]);
+    }
+  }
   double density() const override { return law_.density(); }
   double initial_wave_modulus() const override { return law_.initial_wave_modulus(); }
   bool erodes() const override { return law_can_fail<Law>(law_); }

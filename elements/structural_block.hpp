@@ -53,6 +53,14 @@ class StructuralBlock : public ElementBlock {
     output(values[0]);
   }
 
+  /// Stress points per element of history.h5 /elout (shells: in-plane points x
+  /// through-thickness points); 0: the block's elements have no element output.
+  virtual int points() const { return 0; }
+  /// Stress (6 per point: xx yy zz xy yz zx; shells in the element's co-rotational
+  /// frame, zz = 0) and effective plastic strain (1 per point, 0 for laws without)
+  /// of block-local element e. Output times only (solver/element_output.cpp).
+  virtual void point_values(int /*e*/, double* /*stress*/, double* /*plastic*/) const {}
+
   /// Bytes of per-element state owned by the block.
   virtual std::size_t bytes() const = 0;
 

@@ -100,9 +100,10 @@ struct Series {
   std::vector<double> time_buffer;
   std::vector<std::vector<double>> buffers;  // rows * items * values each
 
+  /// `points`: an optional second per-item integer dataset (/elout's point counts).
   template <std::size_t N>
   void create(hid_t file, const char* name, const std::array<SeriesField, N>& f, const std::vector<int>& ids,
-              const std::filesystem::path& p) {
+              const std::filesystem::path& p, const std::vector<int>* points = nullptr) {
     group = name;
     fields.assign(f.begin(), f.end());
     items = ids.size();
@@ -110,6 +111,7 @@ struct Series {
     h5::Hid g = h5::create_group(file, name, p);
     const hsize_t ids_dims[] = {items};
     h5::write_dataset(g.get(), "ids", h5::i32(), ids_dims, ids.data(), p);
+    if (points) h5::write_dataset(g.get(), "points", h5::i32(), ids_dims, points->data(), p);
     hsize_t widest = 0;
     for (const SeriesField& s : fields) widest = std::max(widest, s.values());
     const hsize_t row_bytes = items * widest * sizeof(double);
@@ -162,6 +164,8 @@ struct HistoryWriter::Impl {
   Series nodout, rbdout, jntforc, rcforc, muscles, controllers, actuators;
   Series abstat;  // created by add_abstat
   Series secforc;  // created by add_secforc
+  std::array<Series, 2> elout;  // /elout/solid, /elout/shell, created by add_elout
+  h5::Hid elout_group;          // /elout, made by the first add_elout
   SbtoutSeries sbtout;  ///< /sbtout (post/sbtout.hpp), made by enable_sbtout
   bool finished = false;
 
@@ -276,6 +280,30 @@ void HistoryWriter::append_secforc(const SecforcSample& s) {
   impl_->secforc.append(s.time, src, "SecforcSample");
 }
 
+void HistoryWriter::add_elout(EloutKind kind, const std::vector<int>& element_ids, const std::vector<int>& points) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::add_elout after finish()");
+  Series& s = impl_->elout[static_cast<std::size_t>(kind)];
+  if (s.items != 0) throw std::logic_error("HistoryWriter::add_elout called twice for one kind");
+  if (points.size() != element_ids.size()) throw std::invalid_argument("HistoryWriter::add_elout: one point count per id");
+  if (element_ids.empty()) return;
+  const hsize_t P = static_cast<hsize_t>(*std::max_element(points.begin(), points.end()));
+  if (P == 0) throw std::invalid_argument("HistoryWriter::add_elout: elements without points");
+  h5::ErrorSilencer quiet;
+  if (!impl_->elout_group.valid()) impl_->elout_group = h5::create_group(impl_->file.get(), "elout", impl_->path);
+  const bool solid = kind == EloutKind::solid;
+  // Solids: strain per point; shells: one membrane strain per element (docs/hdf5-schema.md).
+  const std::array<SeriesField, 3> fields{{{"stress", {P, 6}},
+                                           {"strain", {solid ? P : hsize_t{6}, solid ? hsize_t{6} : hsize_t{0}}},
+                                           {"plastic_strain", {P, 0}}}};
+  s.create(impl_->elout_group.get(), solid ? "solid" : "shell", fields, element_ids, impl_->path, &points);
+}
+
+void HistoryWriter::append_elout(EloutKind kind, const EloutSample& s) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::append_elout after finish()");
+  const double* src[] = {s.stress, s.strain, s.plastic_strain};
+  impl_->elout[static_cast<std::size_t>(kind)].append(s.time, src, "EloutSample");
+}
+
 void HistoryWriter::enable_sbtout(const std::vector<int>& belt_ids, const std::vector<int>& retractor_ids,
                                   const std::vector<int>& slipring_ids, const std::vector<int>& pretensioner_ids) {
   h5::ErrorSilencer quiet;
@@ -308,6 +336,7 @@ void HistoryWriter::Impl::write_buffers() {
   actuators.write(path);
   abstat.write(path);
   secforc.write(path);
+  for (Series& s : elout) s.write(path);
   sbtout.write(path);
 }
 
@@ -335,6 +364,8 @@ void HistoryWriter::finish() {
   m.actuators.close();
   m.abstat.close();
   m.secforc.close();
+  for (Series& s : m.elout) s.close();
+  m.elout_group.reset();
   m.sbtout.close();
   if (!m.file.reset()) h5::fail("cannot close HDF5 file", m.path);
   m.finished = true;

@@ -128,6 +128,20 @@ struct SecforcSample {
   const double* centroid = nullptr;
 };
 
+/// One row of /elout/solid or /elout/shell for E elements of at most P points
+/// each (docs/hdf5-schema.md): stress E*P*6, strain E*P*6 (solids) or E*6
+/// (shells: the element-centre membrane strain), plastic_strain E*P; the
+/// points past an element's own count are NaN.
+struct EloutSample {
+  double time = 0;
+  const double* stress = nullptr;
+  const double* strain = nullptr;
+  const double* plastic_strain = nullptr;
+};
+
+/// Which /elout group.
+enum class EloutKind { solid = 0, shell = 1 };
+
 /// One row of /muscles for the M muscle elements: muscle length, its rate,
 /// activation and the active, passive and damping force parts (M each).
 struct MusclesSample {
@@ -219,6 +233,10 @@ class HistoryWriter {
   /// Creates /secforc for the cross sections with these ids (before the first flush with rows; empty: none).
   void add_secforc(const std::vector<int>& section_ids);
   void append_secforc(const SecforcSample& s);
+  /// Creates /elout/<kind> for the elements with these ids and per-element point
+  /// counts (P = the largest); before the first flush with rows; empty ids: none.
+  void add_elout(EloutKind kind, const std::vector<int>& element_ids, const std::vector<int>& points);
+  void append_elout(EloutKind kind, const EloutSample& s);
   void flush();
   void finish();
 

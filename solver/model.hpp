@@ -67,7 +67,7 @@ struct NodeSet {
   std::vector<int> nodes;
   SourceLoc loc;
 };
-/// *SET_BEAM / *SET_DISCRETE (_GENERATE): indices into Model::beams / Model::discretes.
+/// *SET_BEAM / *SET_DISCRETE / *SET_SOLID (_GENERATE): indices into Model::beams / discretes / solids.
 struct ElementSet {
   int id = 0;
   std::vector<int> elements;
@@ -334,6 +334,10 @@ struct OutputControl {
   std::vector<std::string> history_node_headings;  ///< same length; empty strings when none
   /// *DATABASE_HISTORY_BEAM(_SET) / _DISCRETE(_SET): element indices (Model::beams / discretes), deck order.
   std::vector<int> history_beams, history_discretes;
+  /// *DATABASE_HISTORY_SOLID(_ID/_SET) / _SHELL(_ID/_SET): element indices (Model::solids / shells), deck order.
+  std::vector<int> history_solids, history_shells;
+  /// *DATABASE_ELOUT DT: interval of history.h5 /elout (0: the glstat interval, as /nodout).
+  double elout_dt = 0.0;
   double secforc_dt = 0.0;  ///< *DATABASE_SECFORC DT (0: the glstat interval)
   std::vector<CrossSection> cross_sections;  ///< deck order
 };
@@ -375,6 +379,7 @@ struct Model {
   std::vector<NodeSet> node_sets;
   std::vector<PartSet> part_sets;
   std::vector<ElementSet> beam_sets, discrete_sets;
+  std::vector<ElementSet> solid_sets;  ///< *SET_SOLID(_GENERATE): indices into Model::solids
   std::vector<SegmentSet> segment_sets;
   std::vector<ShellSet> shell_sets;  ///< *SET_SHELL_LIST
   // Contact (solver/model_contact.hpp; contact/ computes it).

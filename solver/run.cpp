@@ -10,6 +10,7 @@
 
 #include "hbm/version.hpp"
 #include "solver/block_factory.hpp"
+#include "solver/element_output.hpp"
 #include "solver/muscle_output.hpp"
 #include "solver/output_schedule.hpp"
 #include "solver/simulation.hpp"
@@ -347,6 +348,19 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   // Cross sections: every one, by its id (/secforc, *DATABASE_SECFORC DT or the glstat interval).
   const CrossSections& sections = sim.cross_sections();
   if (!sections.empty()) history.add_secforc(sections.ids());
+  // Element histories: *DATABASE_HISTORY_SOLID / _SHELL elements (/elout, *DATABASE_ELOUT DT or the
+  // glstat interval; solver/element_output.hpp). Sampled at output times only.
+  ElementOutput elout(sim);
+  for (const std::string& n : elout.notes()) {
+    summary.warnings.push_back(n);
+    if (options.progress) std::fprintf(stderr, "note: %s\n", n.c_str());
+  }
+  constexpr EloutKind kEloutKinds[] = {EloutKind::solid, EloutKind::shell};
+  for (EloutKind k : kEloutKinds) history.add_elout(k, elout.ids(k), elout.points(k));
+  auto write_elout = [&] {
+    for (EloutKind k : kEloutKinds)
+      if (!elout.ids(k).empty()) history.append_elout(k, elout.sample(k));
+  };
   Snapshot snap(sim, mesh);
 
   const double end = model.control.end_time;
@@ -357,6 +371,8 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   OutputSchedule rcforc(glstat_dt);  // *DATABASE_RCFORC DT is not read yet: the glstat interval
   OutputSchedule secforc(model.output.secforc_dt > 0 ? model.output.secforc_dt : glstat_dt);
   secforc.start_after(0.0);
+  OutputSchedule elout_due(model.output.elout_dt > 0 ? model.output.elout_dt : glstat_dt);
+  elout_due.start_after(0.0);
   // The element pass records the section forces only on the cycles that write them.
   auto write_secforc = [&] {
     if (sections.empty() || sections.time() != sim.time()) return;
@@ -383,6 +399,7 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   states.write(snap.state());
   write_histories(true, true, true, true, true);
   write_secforc();
+  write_elout();
   history.flush();
 
   Progress progress(options.progress, end);
@@ -403,6 +420,7 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
       write_histories(glstat.due(t) || last, nodout.due(t) || last, rbdout.due(t) || last, jntforc.due(t) || last,
                       rcforc.due(t) || last);
       if ((secforc.due(t) || last)) write_secforc();
+      if ((elout_due.due(t) || last) && !elout.empty()) write_elout();
       if (d3plot.due(sim.time()) || last) {
         states.write(snap.state());
         history.flush();

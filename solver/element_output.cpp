@@ -1,0 +1,214 @@
+// Element time histories, history.h5 /elout (solver/element_output.hpp).
+
+#include "solver/element_output.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "elements/shell_bt.hpp"
+#include "elements/shell_like_block.hpp"
+#include "elements/solid_block.hpp"
+#include "solver/simulation.hpp"
+#include "solver/sym_eigen.hpp"
+
+namespace hbm {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};  // hex8 node natural coordinates (LS-DYNA order)
+constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
+constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+
+/// dN_a/d(xi, eta, zeta) of the trilinear hex at (xi, eta, zeta), 3 per node.
+void hex8_derivatives(double xi, double eta, double ze, double* dN) {
+  for (int a = 0; a < 8; ++a) {
+    dN[3 * a + 0] = kXi[a] * (1 + kEta[a] * eta) * (1 + kZeta[a] * ze) / 8;
+    dN[3 * a + 1] = kEta[a] * (1 + kXi[a] * xi) * (1 + kZeta[a] * ze) / 8;
+    dN[3 * a + 2] = kZeta[a] * (1 + kXi[a] * xi) * (1 + kEta[a] * eta) / 8;
+  }
+}
+
+/// Shape-function derivatives at integration point p of a solid block's element:
+/// ELFORM 1 the centre, ELFORM 2 the Gauss point (+-1/sqrt3) near node p (the
+/// order of elements/hex8_selective.hpp), tets the constant gradient. n: nodes.
+int solid_point_derivatives(const SolidBlock& b, int p, double* dN) {
+  if (b.npe == 4) {  // N = (1 - xi - eta - zeta, xi, eta, zeta)
+    const double d[12] = {-1, -1, -1, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+    std::copy(d, d + 12, dN);
+    return 4;
+  }
+  if (b.points() == 8) {
+    const double g = 0.57735026918962576451;  // 1/sqrt(3)
+    hex8_derivatives(kXi[p] * g, kEta[p] * g, kZeta[p] * g, dN);
+  } else {
+    hex8_derivatives(0, 0, 0, dN);
+  }
+  return 8;
+}
+
+}  // namespace
+
+void hencky_strain(const double F[9], double eps[6]) {
+  const Mat3 f{F[0], F[1], F[2], F[3], F[4], F[5], F[6], F[7], F[8]};
+  const PrincipalAxes ax = principal_axes(left_cauchy_green(f));
+  std::array<double, 3> c{};
+  for (int i = 0; i < 3; ++i) c[i] = ax.value[i] > 0 ? 0.5 * std::log(ax.value[i]) : kNaN;
+  const Sym6 e = spectral_sum(ax, c);
+  eps[0] = e.xx, eps[1] = e.yy, eps[2] = e.zz, eps[3] = e.xy, eps[4] = e.yz, eps[5] = e.zx;
+}
+
+bool solid_deformation_gradient(const double* dN, int n, const double* X, const double* x, double F[9]) {
+  // J0_ij = sum_a X_a,i dN_a/dxi_j, J likewise; F = J J0^-1.
+  Mat3 J0{}, J{};
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        J0[3 * i + j] += X[3 * a + i] * dN[3 * a + j];
+        J[3 * i + j] += x[3 * a + i] * dN[3 * a + j];
+      }
+  const double d = det(J0);
+  if (!(std::abs(d) > 0.0)) return false;
+  const Mat3 inv{(J0[4] * J0[8] - J0[5] * J0[7]) / d, (J0[2] * J0[7] - J0[1] * J0[8]) / d,
+                 (J0[1] * J0[5] - J0[2] * J0[4]) / d, (J0[5] * J0[6] - J0[3] * J0[8]) / d,
+                 (J0[0] * J0[8] - J0[2] * J0[6]) / d, (J0[2] * J0[3] - J0[0] * J0[5]) / d,
+                 (J0[3] * J0[7] - J0[4] * J0[6]) / d, (J0[1] * J0[6] - J0[0] * J0[7]) / d,
+                 (J0[0] * J0[4] - J0[1] * J0[3]) / d};
+  const Mat3 f = matmul(J, inv);
+  std::copy(f.begin(), f.end(), F);
+  return true;
+}
+
+bool shell_membrane_strain(const double* X0, const double* Y0, const double* Z0, const double* X, const double* Y,
+                           const double* Z, double eps[3]) {
+  shell::Geometry g0, g;
+  if (!shell::corotational_geometry(X0, Y0, Z0, g0) || !shell::corotational_geometry(X, Y, Z, g)) return false;
+  // In-plane F from the initial frame to the current one (centre gradient of the
+  // initial projection): F_ab = sum_I x_a,I dN_I/dX_b.
+  double F[4] = {0, 0, 0, 0};
+  for (int I = 0; I < 4; ++I) {
+    F[0] += g.x[I] * g0.b1[I], F[1] += g.x[I] * g0.b2[I];
+    F[2] += g.y[I] * g0.b1[I], F[3] += g.y[I] * g0.b2[I];
+  }
+  // b = F F^T, eps = 1/2 ln b = alpha I + beta b (two eigenvalues l1 >= l2).
+  const double a = F[0] * F[0] + F[1] * F[1], b = F[2] * F[2] + F[3] * F[3], c = F[0] * F[2] + F[1] * F[3];
+  const double m = 0.5 * (a + b), r = std::hypot(0.5 * (a - b), c);
+  const double l1 = m + r, l2 = m - r;
+  if (!(l2 > 0.0)) return false;
+  const double beta = r > 0.0 ? 0.5 * std::log1p(2.0 * r / l2) / (2.0 * r) : 0.5 / m;
+  const double alpha = 0.5 * std::log(l1) - beta * l1;
+  eps[0] = alpha + beta * a, eps[1] = alpha + beta * b, eps[2] = beta * c;
+  return true;
+}
+
+ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim) {
+  const Model& m = sim.model();
+  // Solids: model index -> (block, local).
+  if (!m.output.history_solids.empty()) {
+    std::vector<Chosen> where(m.solids.size());
+    for (std::size_t b = 0; b < sim.blocks().size(); ++b) {
+      const SolidBlock& blk = *sim.blocks()[b];
+      for (int e = 0; e < blk.size(); ++e) where[blk.element_index[e]] = {static_cast<int>(b), e, 0.0};
+    }
+    Kind& k = kinds_[0];
+    for (int i : m.output.history_solids) {
+      const Chosen& c = where[static_cast<std::size_t>(i)];
+      if (c.block < 0) {
+        notes_.push_back(fmt::format("{}: solid element {} (*DATABASE_HISTORY_SOLID) is in a rigid part: not in /elout",
+                                     m.where(m.solids.loc[i]), m.solids.id[i]));
+        continue;
+      }
+      k.ids.push_back(m.solids.id[i]);
+      k.points.push_back(sim.blocks()[c.block]->points());
+      k.chosen.push_back(c);
+    }
+  }
+  if (!m.output.history_shells.empty()) {
+    std::vector<Chosen> where(m.shells.size());
+    for (std::size_t b = 0; b < sim.structural_blocks().size(); ++b) {
+      const StructuralBlock& blk = *sim.structural_blocks()[b];
+      if (blk.kind != StructuralKind::shell && blk.kind != StructuralKind::shell_tri &&
+          blk.kind != StructuralKind::membrane)
+        continue;
+      const auto* sl = dynamic_cast<const ShellLikeBlock*>(&blk);
+      for (int e = 0; e < blk.size(); ++e)
+        where[blk.element_index[e]] = {static_cast<int>(b), e, sl ? sl->thickness(e) : 0.0};
+    }
+    Kind& k = kinds_[1];
+    for (int i : m.output.history_shells) {
+      const Chosen& c = where[static_cast<std::size_t>(i)];
+      const char* why = c.block < 0                                              ? "is in a rigid part"
+                        : sim.structural_blocks()[c.block]->points() == 0 ? "is a membrane (no element output yet)"
+                                                                                  : nullptr;
+      if (why) {
+        notes_.push_back(fmt::format("{}: shell element {} (*DATABASE_HISTORY_SHELL) {}: not in /elout",
+                                     m.where(m.shells.loc[i]), m.shells.id[i], why));
+        continue;
+      }
+      k.ids.push_back(m.shells.id[i]);
+      k.points.push_back(sim.structural_blocks()[c.block]->points());
+      k.chosen.push_back(c);
+    }
+  }
+  for (Kind& k : kinds_) {
+    k.P = k.points.empty() ? 0 : *std::max_element(k.points.begin(), k.points.end());
+    const std::size_t E = k.ids.size(), P = static_cast<std::size_t>(k.P);
+    k.stress.assign(E * P * 6, kNaN);
+    k.plastic.assign(E * P, kNaN);
+  }
+  kinds_[0].strain.assign(kinds_[0].ids.size() * kinds_[0].P * 6, kNaN);
+  kinds_[1].strain.assign(kinds_[1].ids.size() * 6, kNaN);
+}
+
+EloutSample ElementOutput::sample(EloutKind which) {
+  Kind& k = kinds_[static_cast<int>(which)];
+  const std::vector<double>& x = sim_.coordinates();
+  const std::vector<double>& x0 = sim_.initial_coordinates();
+  const std::size_t P = static_cast<std::size_t>(k.P);
+  for (std::size_t i = 0; i < k.chosen.size(); ++i) {
+    const Chosen& c = k.chosen[i];
+    double* s = &k.stress[i * P * 6];
+    double* ep = &k.plastic[i * P];
+    if (which == EloutKind::solid) {
+      const SolidBlock& b = *sim_.blocks()[c.block];
+      b.point_values(c.local, s, ep);
+      const int npe = b.npe;
+      double X[24], xc[24], dN[24], F[9];
+      for (int a = 0; a < npe; ++a)
+        for (int d = 0; d < 3; ++d) {
+          const std::size_t n = 3 * static_cast<std::size_t>(b.conn[static_cast<std::size_t>(npe) * c.local + a]) + d;
+          X[3 * a + d] = x0[n], xc[3 * a + d] = x[n];
+        }
+      for (int p = 0; p < k.points[i]; ++p) {
+        double* eps = &k.strain[(i * P + p) * 6];
+        const int n = solid_point_derivatives(b, p, dN);
+        if (solid_deformation_gradient(dN, n, X, xc, F)) hencky_strain(F, eps);
+        else std::fill(eps, eps + 6, kNaN);
+      }
+      continue;
+    }
+    const StructuralBlock& b = *sim_.structural_blocks()[c.block];
+    b.point_values(c.local, s, ep);
+    double X0[4], Y0[4], Z0[4], X[4], Y[4], Z[4], e[3];
+    for (int a = 0; a < 4; ++a) {
+      const std::size_t n = 3 * static_cast<std::size_t>(b.conn[4 * static_cast<std::size_t>(c.local) + a]);
+      X0[a] = x0[n], Y0[a] = x0[n + 1], Z0[a] = x0[n + 2];
+      X[a] = x[n], Y[a] = x[n + 1], Z[a] = x[n + 2];
+    }
+    double* eps = &k.strain[i * 6];
+    const auto* sl = dynamic_cast<const ShellLikeBlock*>(&b);
+    if (shell_membrane_strain(X0, Y0, Z0, X, Y, Z, e)) {
+      const double zz = sl && c.t0 > 0 ? std::log(sl->thickness(c.local) / c.t0) : 0.0;
+      const double v[6] = {e[0], e[1], zz, e[2], 0.0, 0.0};
+      std::copy(v, v + 6, eps);
+    } else {
+      std::fill(eps, eps + 6, kNaN);
+    }
+  }
+  return {sim_.time(), k.stress.data(), k.strain.data(), k.plastic.data()};
+}
+
+}  // namespace hbm
