@@ -77,7 +77,8 @@ void read_history_elements(Keyword& kw, HistoryKind kind, bool set) {
       const std::string_view t = l->text;
       const std::size_t comma = t.find(',');
       const std::size_t split = comma < 10 ? comma : std::min<std::size_t>(10, t.size());
-      const Card c(kw, Line{t.substr(0, split), l->number}, kHistoryId);
+      const Line id_part{t.substr(0, split), l->number};
+      const Card c(kw, id_part, kHistoryId);
       const int id = c.id(0, IdKind::element);
       if (id <= 0) c.error(0, "missing element id");
       else kw.ctx.pending.element_history.push_back({kind, false, id, kw.ref(l->number), 0});

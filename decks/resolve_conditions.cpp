@@ -228,6 +228,13 @@ void resolve_output(Resolver& r) {
       out.insert(out.end(), s->begin(), s->end());
     }
   }
+  // /elout lists each element once, at its first mention.
+  for (std::vector<int>* v : {&m.output.history_solids, &m.output.history_shells}) {
+    std::vector<int> once;
+    for (int e : *v)
+      if (std::find(once.begin(), once.end(), e) == once.end()) once.push_back(e);
+    *v = std::move(once);
+  }
   m.output.d3plot_curve = r.curve(p.d3plot_lcdt, p.d3plot_ref, "lcdt", true);
   if (p.d3plot_npltc > 0) {
     if (m.control.end_time > 0.0)

@@ -37,7 +37,9 @@ void resolve_cross_sections(Resolver& r) {
     }
     if (const auto* ns = r.node_set(raw.nsid, raw.ref, "nsid")) cs.nodes = *ns;
     if (raw.hsid != 0)
-      r.ctx.error_at(raw.ref, "hsid", "solid element sets (*SET_SOLID) are not read; use a PLANE section for solids");
+      r.ctx.error_at(raw.ref, "hsid",
+                     "solid element sets (*SET_SOLID) are not computed in SET sections yet; use a PLANE section for "
+                     "solids");
     if (raw.bsid != 0)
       if (const auto* s = find_elements(r, m.beam_sets, raw.bsid, raw.ref, "bsid", "beam")) cs.beams = *s;
     if (raw.ssid != 0)

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #include "post/cfc_filter.hpp"
@@ -167,6 +169,137 @@ std::vector<double> column(const std::vector<double>& data, const std::vector<hs
 
 }  // namespace
 
+std::array<double, 3> principal_values(const double* s) {
+  // Closed form of a symmetric 3x3 (Smith 1961): A = qI + pB, eigenvalues q + 2p cos(phi + 2k pi/3).
+  const double xx = s[0], yy = s[1], zz = s[2], xy = s[3], yz = s[4], zx = s[5];
+  const double p1 = xy * xy + yz * yz + zx * zx;
+  std::array<double, 3> e{xx, yy, zz};
+  if (p1 > 0.0) {
+    const double q = (xx + yy + zz) / 3.0;
+    const double p2 = (xx - q) * (xx - q) + (yy - q) * (yy - q) + (zz - q) * (zz - q) + 2.0 * p1;
+    const double p = std::sqrt(p2 / 6.0);
+    const double bxx = (xx - q) / p, byy = (yy - q) / p, bzz = (zz - q) / p, bxy = xy / p, byz = yz / p, bzx = zx / p;
+    const double detb = bxx * (byy * bzz - byz * byz) - bxy * (bxy * bzz - byz * bzx) + bzx * (bxy * byz - byy * bzx);
+    const double r = std::clamp(0.5 * detb, -1.0, 1.0);
+    const double phi = std::acos(r) / 3.0;
+    constexpr double kTwoPiThirds = 2.0943951023931954923;
+    e[2] = q + 2.0 * p * std::cos(phi);
+    e[0] = q + 2.0 * p * std::cos(phi + kTwoPiThirds);
+    e[1] = 3.0 * q - e[0] - e[2];
+  }
+  std::sort(e.begin(), e.end());
+  return e;
+}
+
+std::vector<RawSignal> read_elout_signals(const fs::path& run_dir, const RunChannelSpec& spec,
+                                          const std::vector<int>& ids, const RunUnits& units) {
+  HistoryFile h(run_dir);
+  if (spec.kind != "solid" && spec.kind != "shell")
+    throw std::invalid_argument(fmt::format("channel.kind: '{}' (solid or shell)", spec.kind));
+  const std::string group = fmt::format("elout/{}", spec.kind);
+  if (!h.has(group))
+    throw std::invalid_argument(fmt::format("run {}: history.h5 has no /{} (the deck has no *DATABASE_HISTORY_{})",
+                                            h.run(), group, spec.kind == "solid" ? "SOLID" : "SHELL"));
+  const std::string quantity = spec.quantity.empty() ? std::string("stress") : spec.quantity;
+  if (quantity != "stress" && quantity != "strain" && quantity != "plastic_strain")
+    throw std::invalid_argument(
+        fmt::format("channel.quantity: elout has no '{}' (known: stress, strain, plastic_strain)", quantity));
+  const bool scalar = quantity == "plastic_strain";
+  const std::string comp = !spec.component.empty() ? spec.component
+                           : scalar                ? std::string()
+                           : quantity == "stress"  ? std::string("von_mises")
+                                                   : std::string("max_principal");
+  static constexpr std::string_view kComponents[] = {"xx", "yy", "zz", "xy", "yz", "zx"};
+  int k = -1;  // Voigt component, or -1 max principal, -2 min principal, -3 von Mises
+  if (scalar) {
+    if (!comp.empty()) throw std::invalid_argument("channel.component: elout plastic_strain is a scalar");
+  } else if (comp == "max_principal") {
+    k = -1;
+  } else if (comp == "min_principal") {
+    k = -2;
+  } else if (comp == "von_mises" && quantity == "stress") {
+    k = -3;
+  } else {
+    const auto it = std::find(std::begin(kComponents), std::end(kComponents), comp);
+    if (it == std::end(kComponents))
+      throw std::invalid_argument(fmt::format("channel.component: '{}' (xx, yy, zz, xy, yz, zx, max_principal, "
+                                              "min_principal{})",
+                                              comp, quantity == "stress" ? ", von_mises" : ""));
+    k = static_cast<int>(it - std::begin(kComponents));
+  }
+  const std::string point = spec.point.empty() ? std::string("max") : spec.point;
+  int index = -1;  // -1 max, -2 min
+  if (point == "min") {
+    index = -2;
+  } else if (point != "max") {
+    char* end = nullptr;
+    const long v = std::strtol(point.c_str(), &end, 10);
+    if (point.empty() || *end != '\0' || v < 0)
+      throw std::invalid_argument(fmt::format("channel.point: '{}' (max, min or a point index from 0)", point));
+    index = static_cast<int>(v);
+  }
+  const auto all_ids = h.read<int>(fmt::format("{}/ids", group));
+  const auto points = h.read<int>(fmt::format("{}/points", group));
+  std::vector<hsize_t> dims;
+  const auto data = h.read<double>(fmt::format("{}/{}", group, quantity), &dims);
+  auto t = h.read<double>(fmt::format("{}/time", group));
+  const std::size_t rows = std::min(t.size(), dims.empty() ? std::size_t{0} : static_cast<std::size_t>(dims[0]));
+  t.resize(rows);
+  const double tf = units.factor(Quantity::time);
+  for (double& x : t) x *= tf;
+  const std::size_t E = all_ids.size();
+  // Shell strain is one membrane value per element: (T, E, 6); the rest (T, E, P[, 6]).
+  const bool per_element = quantity == "strain" && spec.kind == "shell";
+  const std::size_t P = per_element || dims.size() < 3 ? 1 : static_cast<std::size_t>(dims[2]);
+  const std::size_t w = scalar ? 1 : 6;
+  const Quantity q = quantity == "stress" ? Quantity::pressure : Quantity::dimensionless;
+  const double f = units.factor(q);
+  std::vector<RawSignal> out;
+  for (int id : ids) {
+    const auto it = std::find(all_ids.begin(), all_ids.end(), id);
+    if (it == all_ids.end())
+      throw std::invalid_argument(fmt::format("run {}: {} element {} is not in /{}/ids (there: {})", h.run(),
+                                              spec.kind, id, group, id_list(all_ids)));
+    const std::size_t e = static_cast<std::size_t>(it - all_ids.begin());
+    const std::size_t np = per_element ? 1 : static_cast<std::size_t>(points[e]);
+    if (index >= 0 && per_element && index != 0)
+      throw std::invalid_argument(
+          fmt::format("channel.point: shell strain is one (membrane) value per element; point {} does not exist", index));
+    if (index >= 0 && static_cast<std::size_t>(index) >= np)
+      throw std::invalid_argument(
+          fmt::format("channel.point: {} element {} has {} points (0 to {})", spec.kind, id, np, np - 1));
+    RawSignal r;
+    r.name = fmt::format("{} {} {}{}{} point {}", spec.kind, id, quantity, comp.empty() ? "" : " ", comp, point);
+    r.quantity = q;
+    r.t = t;
+    std::vector<double> y(rows);
+    for (std::size_t i = 0; i < rows; ++i) {
+      double best = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t p = 0; p < np; ++p) {
+        if (index >= 0 && p != static_cast<std::size_t>(index)) continue;
+        const double* v = &data[((i * E + e) * P + p) * w];
+        double x = 0;
+        if (scalar) {
+          x = v[0];
+        } else if (k >= 0) {
+          x = v[k];
+        } else if (k == -3) {
+          const double a = v[0] - v[1], b = v[1] - v[2], c = v[2] - v[0];
+          x = std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]));
+        } else {
+          const auto ev = principal_values(v);
+          x = k == -1 ? ev[2] : ev[0];
+        }
+        if (std::isnan(best) || (index == -2 ? x < best : x > best)) best = x;
+      }
+      y[i] = best * f;
+    }
+    r.components.push_back(std::move(y));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 std::vector<int> run_ids(const fs::path& run_dir, const std::string& group, const std::string& ids) {
   HistoryFile h(run_dir);
   const std::string name = fmt::format("{}/{}", group, ids);
@@ -174,12 +307,16 @@ std::vector<int> run_ids(const fs::path& run_dir, const std::string& group, cons
 }
 
 RawSignal read_run_signal(const fs::path& run_dir, const RunChannelSpec& spec, const RunUnits& units) {
+  if (spec.source == "elout") {
+    if (spec.ids.size() != 1) throw std::invalid_argument("channel: source elout takes 1 id");
+    return read_elout_signals(run_dir, spec, spec.ids, units).front();
+  }
   HistoryFile h(run_dir);
   const std::string_view src = spec.source == "node_pair" ? std::string_view("node") : std::string_view(spec.source);
   const auto& table = sources();
   const auto st = std::find_if(table.begin(), table.end(), [&](const SourceTable& s) { return s.source == src; });
   if (st == table.end()) {
-    std::vector<std::string_view> known{"node_pair"};
+    std::vector<std::string_view> known{"node_pair", "elout"};
     for (const auto& s : table) known.push_back(s.source);
     throw std::invalid_argument(fmt::format("channel.source: unknown '{}' (known: {})", spec.source, names_of(known)));
   }

@@ -70,14 +70,23 @@ fs::path resolve(const fs::path& config, const std::string& p) {
   return f.is_absolute() || config.empty() ? f : config.parent_path() / f;
 }
 
+/// elout "point": "max", "min" or a point index (an integer from 0); stored as text.
+std::string read_point(Obj& o) {
+  if (!o.has("point")) return "max";
+  const json& v = o.raw("point");
+  if (v.is_number_integer() && v.get<int>() >= 0) return std::to_string(v.get<int>());
+  if (v.is_string() && (v == "max" || v == "min")) return v.get<std::string>();
+  o.fail(o.at("point"), "must be \"max\", \"min\" or a point index (integer from 0)");
+}
+
 ChannelRef read_channel(const json& j, const std::string& key, const fs::path& file) {
   Obj o(j, key, file);
   ChannelRef c;
   c.run.source = o.str("source");
   if (c.run.source.empty())
     o.fail(o.at("source"),
-           "missing (node, node_pair, rigid_body, contact, joint, belt, "
-           "retractor, slipring, airbag or file)");
+           "missing (node, node_pair, rigid_body, contact, joint, section, belt, "
+           "retractor, slipring, airbag, elout or file)");
   if (c.run.source == "file") {
     c.file = resolve(file, o.str("file"));
     c.name = o.str("name");
@@ -94,7 +103,13 @@ ChannelRef read_channel(const json& j, const std::string& key, const fs::path& f
     c.run.ids.push_back(o.integer("id"));
     c.run.quantity = o.str("quantity");
     c.run.component = o.str("component");
-    c.run.side = o.str("side", "slave");
+    if (c.run.source == "elout") {
+      c.run.kind = o.str("kind");
+      if (c.run.kind != "solid" && c.run.kind != "shell") o.fail(o.at("kind"), "must be \"solid\" or \"shell\"");
+      c.run.point = read_point(o);
+    } else {
+      c.run.side = o.str("side", "slave");
+    }
   }
   o.finish();
   return c;
@@ -128,7 +143,31 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
   }
   c.name = o.str("name", c.criterion);
   const auto names = channel_names(c.criterion);
-  if (names.empty()) {
+  if (c.criterion == "rib_strain") {
+    // The element quantity (default: largest principal strain, the largest over the points) and the ribs.
+    c.elements.source = "elout";
+    c.elements.kind = o.str("kind", "shell");
+    if (c.elements.kind != "solid" && c.elements.kind != "shell") o.fail(o.at("kind"), "must be \"solid\" or \"shell\"");
+    c.elements.quantity = o.str("quantity", "strain");
+    c.elements.component = o.str("component", c.elements.quantity == "plastic_strain" ? "" : "max_principal");
+    c.elements.point = read_point(o);
+    if (!o.has("ribs") || !o.raw("ribs").is_array() || o.raw("ribs").empty())
+      o.fail(o.at("ribs"), "must be a non-empty list of {\"name\": ..., \"ids\": [element ids]}");
+    const json& ribs = o.raw("ribs");
+    for (std::size_t i = 0; i < ribs.size(); ++i) {
+      Obj r(ribs[i], o.at(fmt::format("ribs[{}]", i)), file);
+      ElementGroup g;
+      g.name = r.str("name", fmt::format("rib{}", i + 1));
+      if (!r.has("ids") || !r.raw("ids").is_array() || r.raw("ids").empty())
+        r.fail(r.at("ids"), "must be a non-empty list of element ids");
+      for (const auto& v : r.raw("ids")) {
+        if (!v.is_number_integer()) r.fail(r.at("ids"), "must be integers");
+        g.ids.push_back(v.get<int>());
+      }
+      r.finish();
+      c.ribs.push_back(std::move(g));
+    }
+  } else if (names.empty()) {
     if (!o.has("channel")) o.fail(o.at("channel"), "missing");
     c.channels["signal"] = read_channel(o.raw("channel"), o.at("channel"), file);
   } else {
@@ -206,8 +245,8 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
 }  // namespace
 
 const std::vector<std::string>& known_criteria() {
-  static const std::vector<std::string> k{"peak",           "max",        "min", "hic15", "hic36", "clip3ms",
-                                          "clip3ms_single", "deflection", "vc",  "nij",   "bric"};
+  static const std::vector<std::string> k{"peak",       "max", "min", "hic15", "hic36",     "clip3ms", "clip3ms_single",
+                                          "deflection", "vc",  "nij", "bric",  "rib_strain"};
   return k;
 }
 

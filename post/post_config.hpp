@@ -27,10 +27,16 @@ struct CurveRef {
   std::string channel;
 };
 
+/// A group of elements (a rib) of the rib_strain criterion.
+struct ElementGroup {
+  std::string name;
+  std::vector<int> ids;
+};
+
 struct CriterionConfig {
   std::string key;        ///< where it is in the config, for messages: "criteria[2]"
   std::string name;       ///< label (default: the criterion)
-  std::string criterion;  ///< peak, max, min, hic15, hic36, clip3ms, clip3ms_single, deflection, vc, nij, bric
+  std::string criterion;  ///< peak, max, min, hic15, hic36, clip3ms, clip3ms_single, deflection, vc, nij, bric, rib_strain
   std::map<std::string, ChannelRef> channels;  ///< "signal" for one-channel criteria; nij fx fz my; bric wx wy wz
   int cfc = 0;                                 ///< 0 = no filter
   std::string unit;                            ///< report unit (default by quantity)
@@ -44,6 +50,9 @@ struct CriterionConfig {
   std::optional<double> vc_scale, vc_dc;  ///< vc constants (DC in m) instead of a dummy
   double condyle_offset = 0;              ///< nij (m)
   double duration = 0.003;                ///< clip (s)
+  /// rib_strain: the element quantity (source elout: kind, quantity, component, point) and the ribs.
+  RunChannelSpec elements;
+  std::vector<ElementGroup> ribs;
 };
 
 struct PostConfig {

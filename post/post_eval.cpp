@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -132,7 +133,43 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
   std::optional<Channel> signal;  // the single channel a test curve is compared with
   auto label = [&](const Channel& ch) { return fmt::format("{}: {}", run.label, ch.name); };
 
-  if (k == "nij" || k == "bric") {
+  if (k == "rib_strain") {
+    // Per rib: the peak over time of the element quantity (default the largest principal strain,
+    // largest over the points), largest over the rib's elements; the value is the largest rib peak.
+    double best = -std::numeric_limits<double>::infinity(), best_t = 0;
+    for (const ElementGroup& g : c.ribs) {
+      std::vector<RawSignal> raws;
+      try {
+        raws = read_elout_signals(run.dir, c.elements, g.ids, cfg.units);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("{} ({}).ribs '{}': {}", c.key, c.name, g.name, e.what()));
+      }
+      double peak = -std::numeric_limits<double>::infinity(), peak_t = 0;
+      int peak_id = 0;
+      Channel envelope;  // the rib's largest element value at each time (plotted)
+      for (std::size_t j = 0; j < raws.size(); ++j) {
+        const Channel ch = finish_signal(raws[j], c.cfc);
+        q = ch.quantity;
+        if (j == 0) envelope = Channel{g.name, ch.quantity, ch.t, ch.y, c.cfc};
+        for (std::size_t i = 0; i < ch.y.size(); ++i) {
+          if (i < envelope.y.size() && (std::isnan(envelope.y[i]) || ch.y[i] > envelope.y[i])) envelope.y[i] = ch.y[i];
+          if (ch.y[i] > peak) peak = ch.y[i], peak_t = ch.t[i], peak_id = g.ids[j];
+        }
+      }
+      if (!std::isfinite(peak))
+        throw std::invalid_argument(fmt::format("{} ({}).ribs '{}': no finite values", c.key, c.name, g.name));
+      const double f = report_unit(c, q, true).second;
+      r.extra.push_back({g.name, peak / f});
+      r.extra.push_back({g.name + ".time_s", peak_t});
+      r.extra.push_back({g.name + ".element", static_cast<double>(peak_id)});
+      r.curves.push_back(curve(fmt::format("{}: {}", run.label, g.name), envelope, report_unit(c, q, false).second,
+                               PlotCurve::Kind::run));
+      if (peak > best) best = peak, best_t = peak_t;
+    }
+    value_si = best, r.times = {best_t};
+    r.plot_unit = report_unit(c, q, false).first;
+    r.plot_quantity = c.elements.quantity == "stress" ? quantity_name(q) : c.elements.quantity;
+  } else if (k == "nij" || k == "bric") {
     const auto names =
         k == "nij" ? std::vector<std::string>{"fx", "fz", "my"} : std::vector<std::string>{"wx", "wy", "wz"};
     std::vector<Channel> ch;

@@ -1,0 +1,306 @@
+// Element time histories, history.h5 /elout (solver/element_output.hpp): stress,
+// strain and plastic strain of a stretched hex bar and shell strip at rest against
+// uniaxial-stress closed forms, the plastic strain of a bilinear hardening law,
+// the file layout, unchanged other outputs, and 1 vs 2 threads.
+//
+// Units SI (m, s, kg, Pa). Each case ramps a prescribed stretch slowly on the
+// end face and holds it with mass damping near critical for the axial mode, so at
+// the end the body is at rest in uniaxial stress: sigma_xx = E ln(lambda) for the
+// hypoelastic laws (integrated rate of deformation, log strain for this coaxial
+// path), the lateral Hencky strain -nu ln(lambda), plastic strain from the hardening law.
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "h5_read.hpp"
+#include "solver/element_output.hpp"
+#include "solver/run.hpp"
+#include "solver/simulation.hpp"
+#include "solver_test_models.hpp"
+
+namespace hbm {
+namespace {
+
+using test::nodes_where;
+
+constexpr double kL = 1.0, kW = 0.5;          // bar length (x) and width (y, z), m
+constexpr double kRho = 1000.0, kE = 1e6, kNu = 0.3;
+constexpr double kStretch = 0.01;             // end displacement / L
+// Axial mode of the fixed-free bar: omega = pi c / (2 L), c = sqrt(E / rho) = 31.6 m/s -> 49.7 rad/s.
+const double kOmega = 3.14159265358979 * std::sqrt(kE / kRho) / (2 * kL);
+constexpr double kRamp = 2.0, kHold = 1.0;    // s: the ramp takes 16 axial periods
+
+// Symmetry planes x = 0, y = 0, z = 0 (the lateral faces are free), the x = L face pulled to
+// (1 + stretch) L along a linear ramp, then held; mass damping 2 omega (critical for the axial mode).
+void stretch(Model& m, double stretch_ratio, bool shell = false) {
+  const double eps = 1e-9;
+  for (int n : nodes_where(m, [&](double x, double, double) { return x < eps; })) m.spcs.push_back({n, kDofX, {}});
+  for (int n : nodes_where(m, [&](double, double y, double) { return y < eps; })) m.spcs.push_back({n, kDofY, {}});
+  if (shell) {  // flat strip: out-of-plane motion and rotations held everywhere
+    for (std::size_t n = 0; n < m.num_nodes(); ++n)
+      m.spcs.push_back({static_cast<int>(n), static_cast<std::uint8_t>(kDofZ | kDofRx | kDofRy | kDofRz), {}});
+  } else {
+    for (int n : nodes_where(m, [&](double, double, double z) { return z < eps; })) m.spcs.push_back({n, kDofZ, {}});
+  }
+  const int c = test::add_curve(m, {0.0, kRamp, 1e9}, {0.0, 1.0, 1.0});
+  for (int n : nodes_where(m, [&](double x, double, double) { return x > kL - eps; })) {
+    PrescribedMotion pm;
+    pm.node = n, pm.dof = 1, pm.kind = PrescribedMotion::Kind::displacement, pm.curve_index = c;
+    pm.sf = stretch_ratio * kL;
+    m.prescribed.push_back(pm);
+  }
+  MassDamping d;
+  d.value = 2.0 * kOmega;
+  m.damping.push_back(d);
+  m.control.end_time = kRamp + kHold;
+}
+
+void run(Simulation& sim) {
+  while (!sim.finished()) sim.step();
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+// Hex bar, ELFORM 2 (8 Gauss points) and ELFORM 1 (1 point), *MAT_ELASTIC.
+TEST(Elout, HexBarUniaxialStretchElastic) {
+  for (int elform : {2, 1}) {
+    Model m = test::box_model(2, 1, 1, kL, kW, kW, test::elastic(kRho, kE, kNu), elform);
+    stretch(m, kStretch);
+    m.output.history_solids = {1, 0};  // deck order kept
+    Simulation sim(m);
+    run(sim);
+    ElementOutput out(sim);
+    ASSERT_EQ(out.ids(EloutKind::solid), (std::vector<int>{2, 1}));
+    const int P = elform == 2 ? 8 : 1;
+    ASSERT_EQ(out.points(EloutKind::solid), (std::vector<int>{P, P}));
+    const EloutSample s = out.sample(EloutKind::solid);
+    const double ln = std::log1p(kStretch);
+    double worst_s = 0, worst_e = 0, worst_lat = 0, worst_off = 0;
+    for (int e = 0; e < 2; ++e)
+      for (int p = 0; p < P; ++p) {
+        const double* sg = &s.stress[(e * P + p) * 6];
+        const double* ep = &s.strain[(e * P + p) * 6];
+        worst_s = std::max(worst_s, rel(sg[0], kE * ln));
+        worst_e = std::max(worst_e, rel(ep[0], ln));
+        worst_lat = std::max({worst_lat, rel(ep[1], -kNu * ln), rel(ep[2], -kNu * ln)});
+        for (int k : {1, 2, 3, 4, 5}) worst_off = std::max(worst_off, std::abs(sg[k]) / (kE * ln));
+        for (int k : {3, 4, 5}) worst_off = std::max(worst_off, std::abs(ep[k]) / ln);
+        EXPECT_EQ(s.plastic_strain[e * P + p], 0.0);  // elastic law
+      }
+    std::printf("ELFORM %d: sigma_xx vs E ln(lambda) %.3g, eps_xx vs ln(lambda) %.3g, eps_yy/zz vs -nu ln %.3g, "
+                "other components / value %.3g\n",
+                elform, worst_s, worst_e, worst_lat, worst_off);
+    // The residual motion after the hold is below e^-(omega kHold) ~ 1e-21; what is left is the
+    // midpoint integration of D over ~100 steps of 1e-4 strain (second order, ~1e-8) and round-off
+    // of the hypoelastic sums: 1e-6 is far above both and far below a wrong measure
+    // (engineering strain would be off by lambda - 1 - ln(lambda) ~ 5e-3 relative).
+    EXPECT_LT(worst_s, 1e-6);
+    // The strain is from the geometry; the interior nodes stop where the integrated stresses of
+    // their two elements balance, so the same integration error bounds it.
+    EXPECT_LT(worst_e, 1e-6);
+    EXPECT_LT(worst_lat, 1e-6);
+    EXPECT_LT(worst_off, 1e-6);
+  }
+}
+
+// Shell strip 2 x 1 (BT, ELFORM 2, 3 points) under membrane stretch: at every point sigma_xx =
+// E ln(lambda) in the element frame (e1 along side 1-2 = x), membrane strain xx = ln(lambda),
+// yy = -nu ln(lambda), zz = 0 (constant thickness).
+TEST(Elout, ShellStripMembraneStretch) {
+  for (int elform : {2, 16}) {
+    Model m = test::shell_grid(2, 1, kL, kW, 0.01, elform, 3, test::elastic(kRho, kE, kNu), "*MAT_ELASTIC");
+    stretch(m, kStretch, true);
+    m.output.history_shells = {0, 1};
+    Simulation sim(m);
+    run(sim);
+    ElementOutput out(sim);
+    const int P = elform == 2 ? 3 : 12;  // ELFORM 16: 4 in-plane points x 3
+    ASSERT_EQ(out.points(EloutKind::shell), (std::vector<int>{P, P}));
+    const EloutSample s = out.sample(EloutKind::shell);
+    const double ln = std::log1p(kStretch);
+    double worst_s = 0, worst_e = 0, worst_off = 0;
+    for (int e = 0; e < 2; ++e) {
+      for (int p = 0; p < P; ++p) {
+        const double* sg = &s.stress[(e * P + p) * 6];
+        worst_s = std::max(worst_s, rel(sg[0], kE * ln));
+        for (int k : {1, 2, 3, 4, 5}) worst_off = std::max(worst_off, std::abs(sg[k]) / (kE * ln));
+      }
+      const double* ep = &s.strain[e * 6];
+      worst_e = std::max({worst_e, rel(ep[0], ln), rel(ep[1], -kNu * ln)});
+      for (int k : {2, 3, 4, 5}) worst_off = std::max(worst_off, std::abs(ep[k]) / ln);
+    }
+    std::printf("shell ELFORM %d: sigma_xx vs E ln(lambda) %.3g, membrane strain vs closed form %.3g, others %.3g\n",
+                elform, worst_s, worst_e, worst_off);
+    // As the hex bar: integration of D and round-off, far below the 5e-3 of a wrong strain measure.
+    EXPECT_LT(worst_s, 1e-6);
+    EXPECT_LT(worst_e, 1e-6);
+    EXPECT_LT(worst_off, 1e-6);
+  }
+}
+
+// *MAT_PIECEWISE_LINEAR_PLASTICITY with linear hardening (SIGY, ETAN): uniaxial stress at
+// rest, ln(lambda) = sigma / E + eps_p with sigma = SIGY + H eps_p, H = E ETAN / (E - ETAN), so
+// eps_p = (E ln(lambda) - SIGY) / (E + H).
+TEST(Elout, HexBarPlasticStrainFromHardening) {
+  MatPiecewiseLinearPlasticityParams p;
+  p.rho = kRho, p.E = kE, p.nu = kNu, p.sigy = 5e3, p.etan = 1e5;  // yield strain 0.005
+  const double stretch_ratio = 0.02;
+  Model m = test::box_model(1, 1, 1, kL, kW, kW, p, 2);
+  m.materials[0].keyword = "*MAT_PIECEWISE_LINEAR_PLASTICITY";
+  stretch(m, stretch_ratio);
+  m.output.history_solids = {0};
+  Simulation sim(m);
+  run(sim);
+  ElementOutput out(sim);
+  const EloutSample s = out.sample(EloutKind::solid);
+  const double ln = std::log1p(stretch_ratio);
+  const double H = p.E * p.etan / (p.E - p.etan);
+  const double ep = (p.E * ln - p.sigy) / (p.E + H), sigma = p.sigy + H * ep;
+  double worst_p = 0, worst_s = 0;
+  for (int q = 0; q < 8; ++q) {
+    worst_p = std::max(worst_p, rel(s.plastic_strain[q], ep));
+    worst_s = std::max(worst_s, rel(s.stress[6 * q], sigma));
+  }
+  std::printf("plastic strain vs (E ln - SIGY)/(E + H) = %.6g: %.3g; sigma_xx vs SIGY + H eps_p: %.3g\n", ep, worst_p,
+              worst_s);
+  // The return map follows the uniaxial path only as closely as the lateral faces keep up with
+  // the ramp (their inertia and the mass damping give a lateral stress of order
+  // rho omega v L ~ 1e-3 of SIGY while yielding), which shifts eps_p by about that much; 1e-3.
+  EXPECT_LT(worst_p, 1e-3);
+  EXPECT_LT(worst_s, 1e-3);
+}
+
+// A hex bar and a shell strip in one model, run by hbm's run loop.
+Model both(bool elout) {
+  Model m = test::box_model(4, 2, 2, kL, kW, kW, test::elastic(kRho, kE, kNu), 1);
+  stretch(m, kStretch);
+  m.control.end_time = 0.5;
+  m.output.nodout_dt = 0.05;
+  m.output.history_nodes = {static_cast<int>(m.num_nodes()) - 1};
+  // The strip beside the bar, its own nodes (z = 2 m), ELFORM 2, 2 points, pulled by the same curve.
+  const Model s = test::shell_grid(4, 1, kL, kW, 0.01, 2, 2, test::elastic(kRho, kE, kNu), "*MAT_ELASTIC");
+  const int base = static_cast<int>(m.num_nodes());
+  for (std::size_t n = 0; n < s.num_nodes(); ++n) {
+    const int k = test::add_node(m, s.coordinates[3 * n], s.coordinates[3 * n + 1], 2.0);
+    m.spcs.push_back({k, static_cast<std::uint8_t>(kDofZ | kDofRx | kDofRy | kDofRz), {}});
+    if (s.coordinates[3 * n] < 1e-9) m.spcs.push_back({k, kDofX, {}});
+    if (s.coordinates[3 * n + 1] < 1e-9) m.spcs.push_back({k, kDofY, {}});
+    if (s.coordinates[3 * n] > kL - 1e-9) {
+      PrescribedMotion pm = m.prescribed.front();
+      pm.node = k;
+      m.prescribed.push_back(pm);
+    }
+  }
+  m.shell_sections = s.shell_sections;
+  m.materials.push_back(s.materials[0]);
+  const int part = test::add_part(m, SectionKind::shell, 0, static_cast<int>(m.materials.size()) - 1);
+  for (std::size_t e = 0; e < s.shells.size(); ++e) {
+    m.shells.id.push_back(100 + static_cast<int>(e));
+    m.shells.part_index.push_back(part);
+    auto n = s.shells.nodes[e];
+    for (int& k : n) k += base;
+    m.shells.nodes.push_back(n);
+    m.shells.thickness.push_back({0, 0, 0, 0});
+    m.shells.loc.push_back({});
+  }
+  if (elout) {
+    m.output.history_solids = {5, 0};
+    m.output.history_shells = {3};
+    m.output.elout_dt = 0.1;
+  }
+  return m;
+}
+
+std::filesystem::path run_to(const Model& m, const char* name, int threads) {
+  const auto out = std::filesystem::path(HBM_BINARY_DIR) / "test_out" / name;
+  std::filesystem::remove_all(out);
+  RunOptions o;
+  o.out_dir = out;
+  o.progress = false;
+  o.threads = threads;
+  run_simulation(m, o);
+  omp_set_num_threads(1);  // the tests' default (CTest runs them with OMP_NUM_THREADS=1)
+  return out / "history.h5";
+}
+
+std::vector<double> dataset(const std::filesystem::path& file, const char* name) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << file;
+  auto v = test::read_dataset<double>(f, name);
+  H5Fclose(f);
+  return v;
+}
+
+// history.h5 /elout/solid and /elout/shell: ids, points, time (t = 0, every DT, the end),
+// stress T x E x P x 6, strain (solids T x E x P x 6, shells T x E x 6), plastic_strain T x E x P.
+TEST(Elout, HistoryFileLayout) {
+  const auto file = run_to(both(true), "elout_layout", 1);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(test::read_dataset<int>(f, "/elout/solid/ids"), (std::vector<int>{6, 1}));
+  EXPECT_EQ(test::read_dataset<int>(f, "/elout/solid/points"), (std::vector<int>{1, 1}));
+  EXPECT_EQ(test::read_dataset<int>(f, "/elout/shell/ids"), (std::vector<int>{103}));
+  EXPECT_EQ(test::read_dataset<int>(f, "/elout/shell/points"), (std::vector<int>{2}));
+  const auto t = test::read_dataset<double>(f, "/elout/solid/time");
+  ASSERT_EQ(t.size(), 6u);  // 0, 0.1, ..., 0.5 (the last at the end)
+  EXPECT_EQ(t[0], 0.0);
+  EXPECT_NEAR(t.back(), 0.5, 1e-9);
+  for (std::size_t i = 1; i < t.size(); ++i) EXPECT_NEAR(t[i], 0.1 * i, 0.02) << i;  // first cycle past each DT
+  EXPECT_EQ(test::read_dataset<double>(f, "/elout/shell/time"), t);
+  auto dims = [&](const char* name) {
+    const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    const hid_t s = H5Dget_space(d);
+    std::vector<hsize_t> v(static_cast<std::size_t>(H5Sget_simple_extent_ndims(s)));
+    H5Sget_simple_extent_dims(s, v.data(), nullptr);
+    H5Sclose(s);
+    H5Dclose(d);
+    return v;
+  };
+  EXPECT_EQ(dims("/elout/solid/stress"), (std::vector<hsize_t>{6, 2, 1, 6}));
+  EXPECT_EQ(dims("/elout/solid/strain"), (std::vector<hsize_t>{6, 2, 1, 6}));
+  EXPECT_EQ(dims("/elout/solid/plastic_strain"), (std::vector<hsize_t>{6, 2, 1}));
+  EXPECT_EQ(dims("/elout/shell/stress"), (std::vector<hsize_t>{6, 1, 2, 6}));
+  EXPECT_EQ(dims("/elout/shell/strain"), (std::vector<hsize_t>{6, 1, 6}));
+  EXPECT_EQ(dims("/elout/shell/plastic_strain"), (std::vector<hsize_t>{6, 1, 2}));
+  const auto strain = test::read_dataset<double>(f, "/elout/shell/strain");
+  H5Fclose(f);
+  // t = 0: undeformed; the end of the ramp's first quarter: strain xx = ln(1 + stretch t / ramp).
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(strain[k], 0.0);
+  EXPECT_GT(strain[5 * 6], 0.0);
+}
+
+// /elout only reads: every other output of the run is bitwise the same with and without it.
+TEST(Elout, OtherOutputsBitwiseUnchanged) {
+  const auto a = run_to(both(false), "elout_without", 1);
+  const auto b = run_to(both(true), "elout_with", 1);
+  for (const char* name : {"/glstat/time", "/glstat/internal_energy", "/glstat/kinetic_energy", "/glstat/total_energy",
+                           "/glstat/time_step", "/nodout/time", "/nodout/coordinates", "/nodout/velocity",
+                           "/nodout/acceleration"}) {
+    const auto x = dataset(a, name), y = dataset(b, name);
+    EXPECT_FALSE(x.empty()) << name;
+    EXPECT_EQ(x, y) << name;
+  }
+  const hid_t f = H5Fopen(a.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_LE(H5Lexists(f, "/elout", H5P_DEFAULT), 0);  // no group without history elements
+  H5Fclose(f);
+}
+
+// /elout (and the run) are the same, bit for bit, with 1 and 2 threads.
+TEST(Elout, OneAndTwoThreadsBitwiseEqual) {
+  const auto a = run_to(both(true), "elout_1thread", 1);
+  const auto b = run_to(both(true), "elout_2threads", 2);
+  for (const char* name : {"/elout/solid/time", "/elout/solid/stress", "/elout/solid/strain",
+                           "/elout/solid/plastic_strain", "/elout/shell/stress", "/elout/shell/strain",
+                           "/elout/shell/plastic_strain", "/glstat/internal_energy"}) {
+    const auto x = dataset(a, name), y = dataset(b, name);
+    EXPECT_FALSE(x.empty()) << name;
+    EXPECT_EQ(x, y) << name;
+  }
+}
+
+}  // namespace
+}  // namespace hbm
