@@ -27,8 +27,8 @@ struct RunChannelSpec {
   std::string quantity;        ///< per source (node: acceleration, velocity, displacement, coordinates; ...)
   std::string component;       ///< vector quantities: x, y, z or resultant (default); empty for scalars
   std::string side = "slave";  ///< contact: slave or master force
-  std::string kind;            ///< elout: solid or shell (/elout/<kind>)
-  std::string point;           ///< elout: "max" (default) or "min" over the element's points, or a point index (0-based)
+  std::string kind = {};       ///< elout: solid or shell (/elout/<kind>)
+  std::string point = {};      ///< elout: "max" (default) or "min" over the element's points, or a point index (0-based)
 };
 
 /// A signal before filtering: one component, or three that are filtered one by one and

@@ -420,7 +420,7 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
       write_histories(glstat.due(t) || last, nodout.due(t) || last, rbdout.due(t) || last, jntforc.due(t) || last,
                       rcforc.due(t) || last);
       if ((secforc.due(t) || last)) write_secforc();
-      if ((elout_due.due(t) || last) && !elout.empty()) write_elout();
+      if (!elout.empty() && (elout_due.due(t) || last)) write_elout();
       if (d3plot.due(sim.time()) || last) {
         states.write(snap.state());
         history.flush();

@@ -31,11 +31,17 @@ constexpr double kL = 1.0, kW = 0.5;          // bar length (x) and width (y, z)
 constexpr double kRho = 1000.0, kE = 1e6, kNu = 0.3;
 constexpr double kStretch = 0.01;             // end displacement / L
 // Axial mode of the fixed-free bar: omega = pi c / (2 L), c = sqrt(E / rho) = 31.6 m/s -> 49.7 rad/s.
-const double kOmega = 3.14159265358979 * std::sqrt(kE / kRho) / (2 * kL);
-constexpr double kRamp = 2.0, kHold = 1.0;    // s: the ramp takes 16 axial periods
+// Mass damping d = 20 /s (0.2 of critical for that mode): the explicit velocity update needs d dt
+// well below 1 (steps here are at most 0.0136 s; at 2 omega = 99 /s the shell strip's update
+// diverged, measured). After the hold the free motion is below e^(-d kHold / 2) = 2e-9 of its
+// amplitude. During the ramp the damping force d m v departs from uniaxial stress by about
+// d rho v W / sigma_y ~ 5e-4 (v = 0.5 mm/s at the end face), which is what path-dependent results
+// (plastic strain) keep: the slow ramp (160 axial periods) keeps it there.
+constexpr double kDamping = 20.0;
+constexpr double kRamp = 20.0, kHold = 2.0;  // s
 
 // Symmetry planes x = 0, y = 0, z = 0 (the lateral faces are free), the x = L face pulled to
-// (1 + stretch) L along a linear ramp, then held; mass damping 2 omega (critical for the axial mode).
+// (1 + stretch) L along a linear ramp, then held; mass damping kDamping.
 void stretch(Model& m, double stretch_ratio, bool shell = false) {
   const double eps = 1e-9;
   for (int n : nodes_where(m, [&](double x, double, double) { return x < eps; })) m.spcs.push_back({n, kDofX, {}});
@@ -54,7 +60,7 @@ void stretch(Model& m, double stretch_ratio, bool shell = false) {
     m.prescribed.push_back(pm);
   }
   MassDamping d;
-  d.value = 2.0 * kOmega;
+  d.value = kDamping;
   m.damping.push_back(d);
   m.control.end_time = kRamp + kHold;
 }
@@ -94,7 +100,7 @@ TEST(Elout, HexBarUniaxialStretchElastic) {
     std::printf("ELFORM %d: sigma_xx vs E ln(lambda) %.3g, eps_xx vs ln(lambda) %.3g, eps_yy/zz vs -nu ln %.3g, "
                 "other components / value %.3g\n",
                 elform, worst_s, worst_e, worst_lat, worst_off);
-    // The residual motion after the hold is below e^-(omega kHold) ~ 1e-21; what is left is the
+    // The residual motion after the hold is below 2e-9 (kDamping); what is left is the
     // midpoint integration of D over ~100 steps of 1e-4 strain (second order, ~1e-8) and round-off
     // of the hypoelastic sums: 1e-6 is far above both and far below a wrong measure
     // (engineering strain would be off by lambda - 1 - ln(lambda) ~ 5e-3 relative).
@@ -135,7 +141,9 @@ TEST(Elout, ShellStripMembraneStretch) {
     }
     std::printf("shell ELFORM %d: sigma_xx vs E ln(lambda) %.3g, membrane strain vs closed form %.3g, others %.3g\n",
                 elform, worst_s, worst_e, worst_off);
-    // As the hex bar: integration of D and round-off, far below the 5e-3 of a wrong strain measure.
+    // As the hex bar, plus the ramp's lag: the largest "other" (an in-plane shear strain of the
+    // one-point ELFORM 2, 5e-7 of ln(lambda)) halves when the ramp takes twice as long (measured),
+    // so it is the quasi-static departure, not the output; far below a wrong measure's 5e-3.
     EXPECT_LT(worst_s, 1e-6);
     EXPECT_LT(worst_e, 1e-6);
     EXPECT_LT(worst_off, 1e-6);
@@ -167,9 +175,11 @@ TEST(Elout, HexBarPlasticStrainFromHardening) {
   }
   std::printf("plastic strain vs (E ln - SIGY)/(E + H) = %.6g: %.3g; sigma_xx vs SIGY + H eps_p: %.3g\n", ep, worst_p,
               worst_s);
-  // The return map follows the uniaxial path only as closely as the lateral faces keep up with
-  // the ramp (their inertia and the mass damping give a lateral stress of order
-  // rho omega v L ~ 1e-3 of SIGY while yielding), which shifts eps_p by about that much; 1e-3.
+  // The return map follows the uniaxial path only as closely as the faces keep up with the ramp
+  // (the mass damping force d m v, see kDamping, ~5e-4 of SIGY while yielding); measured 1.4e-4
+  // (eps_p) and 2.8e-4 (sigma), both halving when the ramp takes twice as long. 1e-3 bounds that
+  // departure; a wrong measure (engineering strain, 5e-3) or a plastic strain off by the elastic
+  // part (SIGY / E over eps_p, 0.4) would fail it.
   EXPECT_LT(worst_p, 1e-3);
   EXPECT_LT(worst_s, 1e-3);
 }
@@ -248,7 +258,7 @@ TEST(Elout, HistoryFileLayout) {
   const auto t = test::read_dataset<double>(f, "/elout/solid/time");
   ASSERT_EQ(t.size(), 6u);  // 0, 0.1, ..., 0.5 (the last at the end)
   EXPECT_EQ(t[0], 0.0);
-  EXPECT_NEAR(t.back(), 0.5, 1e-9);
+  EXPECT_NEAR(t.back(), 0.5, 0.01);  // the step that reaches the end time (steps of 0.007 s)
   for (std::size_t i = 1; i < t.size(); ++i) EXPECT_NEAR(t[i], 0.1 * i, 0.02) << i;  // first cycle past each DT
   EXPECT_EQ(test::read_dataset<double>(f, "/elout/shell/time"), t);
   auto dims = [&](const char* name) {
