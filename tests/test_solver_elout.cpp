@@ -184,9 +184,12 @@ TEST(Elout, HexBarPlasticStrainFromHardening) {
   EXPECT_LT(worst_s, 1e-3);
 }
 
-// A hex bar and a shell strip in one model, run by hbm's run loop.
-Model both(bool elout) {
-  Model m = test::box_model(4, 2, 2, kL, kW, kW, test::elastic(kRho, kE, kNu), 1);
+// A hex bar and a shell strip in one model, run by hbm's run loop. `big`: 48 x 9 x 9 hexes (3888
+// elements, 4900 nodes), past the sizes where the element pass (2048 elements) and the node
+// update (4096 nodes) go parallel (solver/simulation.cpp), for the thread test.
+Model both(bool elout, bool big = false) {
+  Model m = big ? test::box_model(48, 9, 9, kL, kW, kW, test::elastic(kRho, kE, kNu), 1)
+                : test::box_model(4, 2, 2, kL, kW, kW, test::elastic(kRho, kE, kNu), 1);
   stretch(m, kStretch);
   m.control.end_time = 0.5;
   m.output.nodout_dt = 0.05;
@@ -217,10 +220,11 @@ Model both(bool elout) {
     m.shells.thickness.push_back({0, 0, 0, 0});
     m.shells.loc.push_back({});
   }
+  if (big) m.control.end_time = 0.1;
   if (elout) {
     m.output.history_solids = {5, 0};
     m.output.history_shells = {3};
-    m.output.elout_dt = 0.1;
+    m.output.elout_dt = big ? 0.02 : 0.1;
   }
   return m;
 }
@@ -301,8 +305,8 @@ TEST(Elout, OtherOutputsBitwiseUnchanged) {
 
 // /elout (and the run) are the same, bit for bit, with 1 and 2 threads.
 TEST(Elout, OneAndTwoThreadsBitwiseEqual) {
-  const auto a = run_to(both(true), "elout_1thread", 1);
-  const auto b = run_to(both(true), "elout_2threads", 2);
+  const auto a = run_to(both(true, true), "elout_1thread", 1);
+  const auto b = run_to(both(true, true), "elout_2threads", 2);
   for (const char* name : {"/elout/solid/time", "/elout/solid/stress", "/elout/solid/strain",
                            "/elout/solid/plastic_strain", "/elout/shell/stress", "/elout/shell/strain",
                            "/elout/shell/plastic_strain", "/glstat/internal_energy"}) {
