@@ -61,10 +61,10 @@ void read_elout(Keyword& kw) {
   kw.ctx.model.output.elout_dt = c.real(0);
   if (c.real(0) < 0.0) c.error(0, "DT must be >= 0");
   if (c.integer(2) != 0) kw.ctx.warn(kw.ref(l->number), "LCUR ignored: /elout every DT");
+  static constexpr const char* kOption[4] = {"OPTION1", "OPTION2", "OPTION3", "OPTION4"};
   for (std::size_t k = 4; k < 8; ++k)
     if (c.integer(k) != 0)
-      kw.ctx.warn(kw.ref(l->number), fmt::format("{} ignored: /elout holds no extra history variables",
-                                                 k == 4 ? "OPTION1" : k == 5 ? "OPTION2" : k == 6 ? "OPTION3" : "OPTION4"));
+      kw.ctx.warn(kw.ref(l->number), fmt::format("{} ignored: /elout holds no extra history variables", kOption[k - 4]));
 }
 
 using HistoryKind = ElementHistoryRaw::Kind;
@@ -120,16 +120,12 @@ void read_history_node(Keyword& kw, bool set) {
 
 // Output-only keywords: counted, data skipped, one warning per keyword name.
 constexpr std::string_view kOutputOnly[] = {
-    "DATABASE_EXTENT_BINARY",    "DATABASE_BINARY_D3THDT",      "DATABASE_BINARY_D3DUMP",
-    "DATABASE_BINARY_RUNRSF",    "DATABASE_BINARY_INTFOR",      "DATABASE_BINARY_D3DRLF",
-    "DATABASE_MATSUM",           "DATABASE_RCFORC",             "DATABASE_SLEOUT",
-    "DATABASE_SBTOUT",             "DATABASE_ABSTAT",
-    "DATABASE_DEFORC",             "DATABASE_SPCFORC",
-    "DATABASE_BNDOUT",           "DATABASE_RWFORC",             "DATABASE_NCFORC",
-    "DATABASE_GCEOUT",
-    "DATABASE_SWFORC",           "DATABASE_DEMASSFLOW",         "DATABASE_FORMAT",
-    "DATABASE_HISTORY_TSHELL",
-    "DATABASE_HISTORY_TSHELL_SET",
+    "DATABASE_EXTENT_BINARY",  "DATABASE_BINARY_D3THDT", "DATABASE_BINARY_D3DUMP", "DATABASE_BINARY_RUNRSF",
+    "DATABASE_BINARY_INTFOR",  "DATABASE_BINARY_D3DRLF", "DATABASE_MATSUM",        "DATABASE_RCFORC",
+    "DATABASE_SLEOUT",         "DATABASE_SBTOUT",        "DATABASE_ABSTAT",        "DATABASE_DEFORC",
+    "DATABASE_SPCFORC",        "DATABASE_BNDOUT",        "DATABASE_RWFORC",        "DATABASE_NCFORC",
+    "DATABASE_GCEOUT",         "DATABASE_SWFORC",        "DATABASE_DEMASSFLOW",    "DATABASE_FORMAT",
+    "DATABASE_HISTORY_TSHELL", "DATABASE_HISTORY_TSHELL_SET",
 };
 
 }  // namespace
