@@ -220,11 +220,11 @@ Model both(bool elout, bool big = false) {
     m.shells.thickness.push_back({0, 0, 0, 0});
     m.shells.loc.push_back({});
   }
-  if (big) m.control.end_time = 0.1;
+  if (big) m.control.end_time = 0.04;  // ~90 cycles of 3888 hexes
   if (elout) {
     m.output.history_solids = {5, 0};
     m.output.history_shells = {3};
-    m.output.elout_dt = big ? 0.02 : 0.1;
+    m.output.elout_dt = big ? 0.01 : 0.1;
   }
   return m;
 }
