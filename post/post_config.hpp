@@ -28,11 +28,17 @@ struct CurveRef {
   std::string channel;
 };
 
+/// A group of elements (a rib) of the rib_strain criterion.
+struct ElementGroup {
+  std::string name;
+  std::vector<int> ids;
+};
+
 struct CriterionConfig {
   std::string key;        ///< where it is in the config, for messages: "criteria[2]"
   std::string name;       ///< label (default: the criterion)
   std::string criterion;  ///< peak, max, min, hic15, hic36, clip3ms, clip3ms_single, deflection, vc, nij, bric,
-                          ///< head_excursion
+                          ///< head_excursion, rib_strain
   std::map<std::string, ChannelRef> channels;  ///< "signal" for one-channel criteria; nij fx fz my; bric wx wy wz;
                                                ///< head_excursion head (and reference)
   int cfc = 0;                                 ///< 0 = no filter
@@ -50,6 +56,9 @@ struct CriterionConfig {
   ExcursionFrame frame;                   ///< head_excursion: vehicle axes (global at t = 0)
   bool frame_from_reference = false;      ///< head_excursion: the axes turn with the reference rigid body
   std::string component = "forward";      ///< head_excursion: forward, lateral, vertical or resultant
+  /// rib_strain: the element quantity (source elout: kind, quantity, component, point) and the ribs.
+  RunChannelSpec elements;
+  std::vector<ElementGroup> ribs;
 };
 
 struct PostConfig {
