@@ -210,7 +210,10 @@ double bulk_of(const P& p) {
   } else if constexpr (requires { p.K; }) {
     return p.K;
   } else if constexpr (requires { p.ea; p.prba; }) {
-    return p.ea > 0.0 && p.prba < 0.5 ? p.ea / (3.0 * (1.0 - 2.0 * p.prba)) : 0.0;
+    // EA 0: a 2D belt's internal fabric, whose edges carry the longitudinal modulus, kept in EC
+    // (decks/resolve_belts.cpp); EB if it has none.
+    const double e = p.ea > 0.0 ? p.ea : p.ec > 0.0 ? p.ec : p.eb;
+    return e > 0.0 && p.prba < 0.5 ? e / (3.0 * (1.0 - 2.0 * p.prba)) : 0.0;
   } else {
     return 0.0;
   }

@@ -12,12 +12,12 @@
 namespace hbm::deck {
 namespace {
 
-constexpr Field kMat1[] = {{"mid", 10}, {"mpul", 10}, {"llcid", 10}, {"ulcid", 10},
-                           {"lmin", 10}, {"cse", 10}, {"damp", 10}, {"e", 10}};
+constexpr Field kMat1[] = {{"mid", 10},  {"mpul", 10}, {"llcid", 10}, {"ulcid", 10},
+                           {"lmin", 10}, {"cse", 10},  {"damp", 10},  {"e", 10}};
 
 constexpr Field kMat2[] = {{"a", 10}, {"i", 10}, {"j", 10}, {"as", 10}, {"f", 10}, {"m", 10}, {"r", 10}};
 constexpr Field kMat3[] = {{"p1doff", 10}, {"form", 10}, {"ecoat", 10}, {"tcoat", 10},
-                           {"scoat", 10}, {"eb", 10}, {"prba", 10}, {"prab", 10}};
+                           {"scoat", 10},  {"eb", 10},   {"prba", 10},  {"prab", 10}};
 constexpr Field kMat4[] = {{"gab", 10}};
 
 /// *MAT_SEATBELT_2D cards 2-4 (a missing card keeps its defaults).
@@ -68,8 +68,9 @@ void read_mat_seatbelt(Keyword& kw, bool two_d) {
   if (two_d && bm.cse != 0.0 && bm.cse != 1.0) c.error(5, "CSE must be 0 or 1");
   bm.damp = c.real(6, 0.0);  // Rayleigh damping: shell (2D) belts only (read, not applied)
   if (c.real(7, 0.0) != 0.0)
-    c.error(7, "E (the bending and compression card of belts: A I J AS F M R) is not computed; belts here are "
-               "tension-only (leave E blank)");
+    c.error(7,
+            "E (the bending and compression card of belts: A I J AS F M R) is not computed; belts here are "
+            "tension-only (leave E blank)");
   if (two_d) read_mat_seatbelt_2d(kw, bm);
   ctx.model.belts.materials.push_back(std::move(bm));
   kw.reject_extra_rows();
@@ -95,7 +96,8 @@ void read_section_seatbelt(Keyword& kw) {
   kw.reject_extra_rows();
 }
 
-constexpr Field kElem[] = {{"eid", 8}, {"pid", 8}, {"n1", 8}, {"n2", 8}, {"sbrid", 8}, {"slen", 16}, {"n3", 8}, {"n4", 8}};
+constexpr Field kElem[] = {{"eid", 8},   {"pid", 8},   {"n1", 8}, {"n2", 8},
+                           {"sbrid", 8}, {"slen", 16}, {"n3", 8}, {"n4", 8}};
 
 void read_element_seatbelt(Keyword& kw) {
   Context& ctx = kw.ctx;
@@ -119,7 +121,8 @@ void read_element_seatbelt(Keyword& kw) {
       if (n3 <= 0 || n4 <= 0) c.error(n3 <= 0 ? 6 : 7, "a 2D belt element needs both N3 and N4 (a quadrilateral)");
       if (n3 == n4 || n3 == n1 || n3 == n2 || n4 == n1 || n4 == n2)
         c.error(7, "the four nodes of a 2D belt element must differ (triangles are not supported)");
-      if (sbrid != 0) c.error(4, "SBRID: 2D belt elements do not pass retractors here (end the 2D belt in 1D elements)");
+      if (sbrid != 0)
+        c.error(4, "SBRID: 2D belt elements do not pass retractors here (end the 2D belt in 1D elements)");
       if (slen != 0.0) c.error(5, "SLEN (initial slack) is not supported on 2D belt elements");
       ShellElements& s = ctx.model.shells;
       ctx.model.belts.shell_elements.push_back(static_cast<int>(s.size()));
@@ -133,8 +136,8 @@ void read_element_seatbelt(Keyword& kw) {
 }
 
 constexpr Field kRing1[] = {{"sbsrid", 10}, {"sbid1", 10}, {"sbid2", 10}, {"fc", 10},
-                            {"sbrnid", 10}, {"ltime", 10}, {"fcs", 10}, {"onid", 10}};
-constexpr Field kRing2[] = {{"k", 10}, {"funcid", 10}, {"direct", 10}, {"dc", 10},
+                            {"sbrnid", 10}, {"ltime", 10}, {"fcs", 10},   {"onid", 10}};
+constexpr Field kRing2[] = {{"k", 10},      {"funcid", 10}, {"direct", 10}, {"dc", 10},
                             {"unused", 10}, {"lcnffd", 10}, {"lcnffs", 10}};
 
 void read_slipring(Keyword& kw) {
@@ -154,10 +157,14 @@ void read_slipring(Keyword& kw) {
   if (s.fc < 0.0) c.error(3, "FC < 0 (a friction curve vs time) is not supported; give the coefficient (>= 0)");
   s.node_id = c.id(4, IdKind::node);
   if (s.node_id == 0) c.error(4, "SBRNID (the slipring node) is required");
-  if (s.node_id < 0) c.error(4, "a negative SBRNID (node set of a 2D belt slipring) is not supported: 2D belts are not implemented");
+  if (s.node_id < 0)
+    c.error(4,
+            "a negative SBRNID (node set of a 2D belt slipring) is not supported: 2D belts pass sliprings and "
+            "retractors as 1D elements here (join them, docs/theory/seatbelts.md)");
   s.ltime = c.real(5, 1e20);
   s.fcs = c.real(6, 0.0);
-  if (s.fcs < 0.0) c.error(6, "FCS < 0 (a static friction curve vs time) is not supported; give the coefficient (>= 0)");
+  if (s.fcs < 0.0)
+    c.error(6, "FCS < 0 (a static friction curve vs time) is not supported; give the coefficient (>= 0)");
   const int onid = c.integer(7, 0);
   if (onid != 0) {
     const auto l2 = kw.block.next_card();
@@ -178,7 +185,7 @@ void read_slipring(Keyword& kw) {
 }
 
 constexpr Field kRet1[] = {{"sbrid", 10}, {"sbrnid", 10}, {"sbid", 10}, {"sid1", 10},
-                           {"sid2", 10}, {"sid3", 10}, {"sid4", 10}, {"dsid", 10}};
+                           {"sid2", 10},  {"sid3", 10},   {"sid4", 10}, {"dsid", 10}};
 constexpr Field kRet2[] = {{"tdel", 10}, {"pull", 10}, {"llcid", 10}, {"ulcid", 10},
                            {"lfed", 10}, {"lcfl", 10}, {"flopt", 10}};
 
@@ -193,7 +200,10 @@ void read_retractor(Keyword& kw) {
   if (rt.id <= 0) c.error(0, "missing retractor id");
   rt.node_id = c.id(1, IdKind::node);
   if (rt.node_id == 0) c.error(1, "SBRNID (the retractor node) is required");
-  if (rt.node_id < 0) c.error(1, "a negative SBRNID (node set of a 2D belt retractor) is not supported: 2D belts are not implemented");
+  if (rt.node_id < 0)
+    c.error(1,
+            "a negative SBRNID (node set of a 2D belt retractor) is not supported: 2D belts pass sliprings and "
+            "retractors as 1D elements here (join them, docs/theory/seatbelts.md)");
   rt.element_id = c.id(2, IdKind::element);
   if (rt.element_id <= 0) c.error(2, "SBID (the belt element at the retractor) is required");
   for (int k = 0; k < 4; ++k) {
@@ -238,7 +248,9 @@ void read_sensor(Keyword& kw) {
   if (s.id <= 0) c.error(0, "missing sensor id");
   const int type = c.integer(1, 1);
   if (type < 1 || type > 5)
-    return c.error(1, fmt::format("SBSTYP {} is not known (1 acceleration, 2 pull-out rate, 3 time, 4 distance, 5 pull-out)", type));
+    return c.error(
+        1,
+        fmt::format("SBSTYP {} is not known (1 acceleration, 2 pull-out rate, 3 time, 4 distance, 5 pull-out)", type));
   s.type = static_cast<BeltSensor::Type>(type);
   s.sbsfl = c.integer(2, 0);
   if (s.sbsfl != 0 && s.sbsfl != 1) c.error(2, "SBSFL must be 0 or 1");
@@ -294,7 +306,8 @@ void read_sensor(Keyword& kw) {
   kw.reject_extra_rows();
 }
 
-constexpr Field kPre1[] = {{"sbprid", 10}, {"sbprty", 10}, {"sbsid1", 10}, {"sbsid2", 10}, {"sbsid3", 10}, {"sbsid4", 10}};
+constexpr Field kPre1[] = {{"sbprid", 10}, {"sbprty", 10}, {"sbsid1", 10},
+                           {"sbsid2", 10}, {"sbsid3", 10}, {"sbsid4", 10}};
 constexpr Field kPre2[] = {{"sbrid", 10}, {"time", 10}, {"ptlcid", 10}, {"lmtfrc", 10}, {"lmtpin", 10}};
 
 void read_pretensioner(Keyword& kw) {
@@ -309,16 +322,29 @@ void read_pretensioner(Keyword& kw) {
   const int type = c.integer(1, 1);
   using T = BeltPretensioner::Type;
   switch (type) {
-    case 1: p.type = T::pull_in; break;
-    case 2: p.type = T::spring_on; break;
-    case 3: p.type = T::spring_off; break;
-    case 4: p.type = T::force; break;
-    case 5: p.type = T::pull_in_limited; break;
-    case 8: p.type = T::energy; break;
+    case 1:
+      p.type = T::pull_in;
+      break;
+    case 2:
+      p.type = T::spring_on;
+      break;
+    case 3:
+      p.type = T::spring_off;
+      break;
+    case 4:
+      p.type = T::force;
+      break;
+    case 5:
+      p.type = T::pull_in_limited;
+      break;
+    case 8:
+      p.type = T::energy;
+      break;
     default:
-      c.error(1, fmt::format("SBPRTY {} is not computed (1, 2, 3, 4, 5 and 8 are; 6 and 7, the combined and independent "
-                             "retractor types, and 9, the energy buckle/anchor type, are not)",
-                             type));
+      c.error(1,
+              fmt::format("SBPRTY {} is not computed (1, 2, 3, 4, 5 and 8 are; 6 and 7, the combined and independent "
+                          "retractor types, and 9, the energy buckle/anchor type, are not)",
+                          type));
   }
   for (int k = 0; k < 4; ++k) {
     p.sensor_ids[k] = c.integer(2 + k, 0);
@@ -341,7 +367,8 @@ void read_pretensioner(Keyword& kw) {
     c2.error(3, "LMTFRC applies to SBPRTY 5 and 8 only");
   p.lmtpin = c2.real(4, 0.0);
   if (p.lmtpin < 0.0) c2.error(4, "LMTPIN must not be negative");
-  if (p.lmtpin != 0.0 && p.acts_on_spring()) c2.error(4, "LMTPIN (pull-in limit) applies to the retractor types 1, 4, 5, 8");
+  if (p.lmtpin != 0.0 && p.acts_on_spring())
+    c2.error(4, "LMTPIN (pull-in limit) applies to the retractor types 1, 4, 5, 8");
   ctx.model.belts.pretensioners.push_back(p);
   kw.reject_extra_rows();
 }

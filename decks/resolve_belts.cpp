@@ -62,9 +62,10 @@ int curve(Resolver& r, int id, SourceLoc loc, const char* kw, const char* field,
   const int k = r.curves_tables.find(id);
   if (k >= 0 && static_cast<std::size_t>(k) < r.m.curves.size() && r.m.curves[static_cast<std::size_t>(k)].function < 0)
     return k;
-  r.error(loc, kw, field,
-          k < 0 ? fmt::format("curve {} is not defined", id)
-                : fmt::format("id {} is not a tabulated *DEFINE_CURVE (tables and curve functions are not used here)", id));
+  r.error(
+      loc, kw, field,
+      k < 0 ? fmt::format("curve {} is not defined", id)
+            : fmt::format("id {} is not a tabulated *DEFINE_CURVE (tables and curve functions are not used here)", id));
   return -1;
 }
 
@@ -99,9 +100,10 @@ bool belt_part(Resolver& r, int i, const PartRaw& raw) {
   part.section_index = -1, part.material_index = -1;
   const int mat = index_of(b.materials, raw.mid);
   if (mat < 0)
-    r.ctx.error_at(raw.ref, "mid",
-                   fmt::format("a seat-belt part (SECID {} is a *SECTION_SEATBELT) needs a *MAT_SEATBELT; material {} is {}",
-                               raw.secid, raw.mid, r.materials.find(raw.mid) >= 0 ? "another law" : "not defined"));
+    r.ctx.error_at(
+        raw.ref, "mid",
+        fmt::format("a seat-belt part (SECID {} is a *SECTION_SEATBELT) needs a *MAT_SEATBELT; material {} is {}",
+                    raw.secid, raw.mid, r.materials.find(raw.mid) >= 0 ? "another law" : "not defined"));
   b.parts.emplace_back(i, mat);
   if (mat >= 0 && b.materials[static_cast<std::size_t>(mat)].two_d) {
     // A 2D belt part: its elements are membranes (ELFORM 9) of an internal fabric
@@ -113,7 +115,8 @@ bool belt_part(Resolver& r, int i, const PartRaw& raw) {
     SectionShell sec;
     sec.id = bs.id, sec.elform = 9, sec.nip = 1, sec.t = {bs.thick, bs.thick, bs.thick, bs.thick}, sec.loc = bs.loc;
     if (!(bs.thick > 0.0))
-      r.error(bs.loc, kSec, "thick", fmt::format("a 2D belt part ({} uses *MAT_SEATBELT_2D {}) needs THICK > 0", part.id, bm.id));
+      r.error(bs.loc, kSec, "thick",
+              fmt::format("a 2D belt part ({} uses *MAT_SEATBELT_2D {}) needs THICK > 0", part.id, bm.id));
     r.m.shell_sections.push_back(sec);
     part.section_kind = SectionKind::shell;
     part.section_index = static_cast<int>(r.m.shell_sections.size()) - 1;
@@ -125,9 +128,10 @@ bool belt_part(Resolver& r, int i, const PartRaw& raw) {
 namespace {
 
 /// The 2D belt elements of each 2D belt part as membranes plus internal 1D
-/// edge elements: elements sharing a longitudinal edge (N1-N2 or N4-N3) form
-/// one cross-section row of width W = sum of the element widths (the mean of
-/// the transverse edges N2-N3 and N4-N1); each element gives half its width
+/// edge elements: elements sharing a longitudinal edge (N1-N2 or N4-N3, or
+/// N2-N3 or N1-N4 when that makes the rows narrower) form one cross-section
+/// row of width W = sum of the element widths (the mean of the transverse
+/// edges); each element gives half its width
 /// share w / W to each of its two longitudinal edges, and each edge becomes one
 /// internal 1D element carrying that share of the belt's force curve. The
 /// fabric gets the density MPUL / (W t) (W averaged over the rows), no
@@ -161,49 +165,70 @@ void expand_2d_belts(Resolver& r) {
   }
   for (const auto& [pi, elems] : by_part) {
     BeltMaterial& bm = b.materials[static_cast<std::size_t>(b.material_of_part(pi))];
-    // Rows: union-find over the elements through their longitudinal edges.
+    // Rows for a belt direction: N1 -> N2 (long edges N1-N2, N4-N3) or N2 -> N3 (long edges
+    // N2-N3, N1-N4); union-find over the elements through their long edges.
     const std::size_t n = elems.size();
-    std::vector<std::size_t> root(n);
-    for (std::size_t k = 0; k < n; ++k) root[k] = k;
-    auto find = [&](std::size_t k) {
-      while (root[k] != k) k = root[k] = root[root[k]];
-      return k;
-    };
-    std::map<std::pair<int, int>, std::vector<std::size_t>> edges;  // longitudinal edge (n1 < n2) -> elements
     auto key = [](int a, int c) { return a < c ? std::make_pair(a, c) : std::make_pair(c, a); };
-    std::vector<double> width(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto& q = m.shells.nodes[static_cast<std::size_t>(elems[k])];
-      width[k] = 0.5 * (dist(q[1], q[2]) + dist(q[3], q[0]));
-      edges[key(q[0], q[1])].push_back(k);
-      edges[key(q[3], q[2])].push_back(k);
-    }
-    for (const auto& [edge, list] : edges)
-      for (std::size_t j = 1; j < list.size(); ++j) root[find(list[j])] = find(list[0]);
-    std::map<std::size_t, double> row_width;
-    for (std::size_t k = 0; k < n; ++k) row_width[find(k)] += width[k];
-    double w_mean = 0.0;
-    for (const auto& [row, w] : row_width) w_mean += w;
-    w_mean /= static_cast<double>(row_width.size());
-    // Internal 1D elements, one per longitudinal edge, in the order of the deck's elements.
+    struct Rows {
+      std::vector<std::size_t> row;     // per element: its row (a root element)
+      std::vector<double> width;        // per element: the mean of its transverse edges
+      std::map<std::size_t, double> w;  // per row: the belt width
+      double mean = 0.0;
+    };
+    auto rows_for = [&](int dir) {
+      Rows R;
+      std::vector<std::size_t> root(n);
+      for (std::size_t k = 0; k < n; ++k) root[k] = k;
+      auto find = [&](std::size_t k) {
+        while (root[k] != k) k = root[k] = root[root[k]];
+        return k;
+      };
+      std::map<std::pair<int, int>, std::vector<std::size_t>> edges;  // long edge -> elements
+      R.width.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto& q = m.shells.nodes[static_cast<std::size_t>(elems[k])];
+        const int a = dir, c = dir + 1, d = (dir + 2) % 4, f = (dir + 3) % 4;  // long edges a-c, f-d
+        R.width[k] = 0.5 * (dist(q[c], q[d]) + dist(q[f], q[a]));
+        edges[key(q[a], q[c])].push_back(k);
+        edges[key(q[f], q[d])].push_back(k);
+      }
+      for (const auto& [edge, list] : edges)
+        for (std::size_t j = 1; j < list.size(); ++j) root[find(list[j])] = find(list[0]);
+      R.row.resize(n);
+      for (std::size_t k = 0; k < n; ++k) R.w[R.row[k] = find(k)] += R.width[k];
+      for (const auto& [row, w] : R.w) R.mean += w;
+      R.mean /= static_cast<double>(R.w.size());
+      return R;
+    };
+    // The belt direction is the one whose rows are narrower (a belt is longer than wide);
+    // a tie (one square element) keeps N1 -> N2.
+    const Rows a = rows_for(0), c = rows_for(1);
+    const int dir = c.mean < a.mean * (1.0 - 1e-9) ? 1 : 0;
+    const Rows& R = dir == 0 ? a : c;
+    const double w_mean = R.mean;
+    // Internal 1D elements, one per long edge, in the order of the deck's elements.
     std::map<std::pair<int, int>, int> made;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t e = static_cast<std::size_t>(elems[k]);
       const auto& q = m.shells.nodes[e];
-      const double half = 0.5 * width[k] / row_width[find(k)];
-      const std::array<std::array<int, 2>, 2> sides{{{q[0], q[1]}, {q[3], q[2]}}};
+      const double half = 0.5 * R.width[k] / R.w.at(R.row[k]);
+      const int i0 = dir, i1 = dir + 1, i2 = (dir + 2) % 4, i3 = (dir + 3) % 4;
+      const std::array<std::array<int, 2>, 2> sides{{{q[i0], q[i1]}, {q[i3], q[i2]}}};
       for (int s = 0; s < 2; ++s) {
         const auto [it, fresh] = made.emplace(key(sides[s][0], sides[s][1]), static_cast<int>(be.size()));
         if (!fresh) {
           be.share[static_cast<std::size_t>(it->second)] += half;
           continue;
         }
-        const int id = 10 * m.shells.id[e] + (s == 0 ? 1 : 3);  // edge N1-N2: 10 EID + 1, edge N4-N3: 10 EID + 3
+        // Edge ids: 10 EID + the number of the edge's first node in the element (N1-N2: 1, N2-N3: 2,
+        // N4-N3: 3, N1-N4: 4).
+        const int edge = dir == 0 ? (s == 0 ? 1 : 3) : (s == 0 ? 2 : 4);
+        const int id = 10 * m.shells.id[e] + edge;
         if (!used_ids.insert(id).second)
           r.error(m.shells.loc[e], kElem, "eid",
-                  fmt::format("the internal 1D element {} of 2D belt element {} (edge {}) has the id of another belt "
-                              "element (hbm numbers the edges 10 EID + 1 and 10 EID + 3)",
-                              id, m.shells.id[e], s == 0 ? "N1-N2" : "N4-N3"));
+                  fmt::format("the internal 1D element {} of 2D belt element {} has the id of another belt element "
+                              "(hbm numbers the edges 10 EID + 1 to 4)",
+                              id, m.shells.id[e]));
         be.id.push_back(id), be.part_index.push_back(pi), be.nodes.push_back(sides[s]);
         be.sbrid.push_back(0), be.slen.push_back(0.0), be.loc.push_back(m.shells.loc[e]);
         be.share.push_back(half), be.internal.push_back(1);
@@ -230,10 +255,12 @@ void expand_2d_belts(Resolver& r) {
     const double e_long = smax / (w_mean * t);
     fp.rho = bm.mpul / (w_mean * t);
     fp.ea = 0.0;
+    fp.ec = e_long;  // unused by the membrane law: the contact stiffness of the belt (contact/surface.cpp)
     fp.eb = bm.eb < 0.0 ? -bm.eb * e_long : bm.eb;
     fp.prba = 0.0;
     fp.gab = bm.gab > 0.0 ? bm.gab : fp.eb / (2.0 * (1.0 + bm.prba));
     fp.cse = bm.cse;
+    fp.beta = dir == 0 ? 0.0 : 90.0;  // the fabric's a-axis along the belt (AOPT 0: from side 1-2)
   }
 }
 
@@ -269,10 +296,12 @@ void resolve_belts(Resolver& r) {
     auto other = [&](const std::vector<int>& parts, const std::vector<int>& ids, const std::vector<SourceLoc>& locs,
                      const char* kw) {
       for (std::size_t k = 0; k < parts.size(); ++k)
-        if (parts[k] >= 0 && static_cast<std::size_t>(parts[k]) < belt.size() && belt[static_cast<std::size_t>(parts[k])]) {
+        if (parts[k] >= 0 && static_cast<std::size_t>(parts[k]) < belt.size() &&
+            belt[static_cast<std::size_t>(parts[k])]) {
           r.error(locs[k], kw, "pid",
-                  fmt::format("element {}: part {} is a seat-belt part (*SECTION_SEATBELT), which takes *ELEMENT_SEATBELT only",
-                              ids[k], m.parts[static_cast<std::size_t>(parts[k])].id));
+                  fmt::format(
+                      "element {}: part {} is a seat-belt part (*SECTION_SEATBELT), which takes *ELEMENT_SEATBELT only",
+                      ids[k], m.parts[static_cast<std::size_t>(parts[k])].id));
           return;
         }
     };
@@ -300,13 +329,15 @@ void resolve_belts(Resolver& r) {
   for (std::size_t k = 0; k < e.size(); ++k) {
     if (const auto [it, fresh] = by_id.emplace(e.id[k], static_cast<int>(k)); !fresh)
       r.error(e.loc[k], kElem, "eid",
-              fmt::format("element {} is defined twice (first at {})", e.id[k], m.where(e.loc[static_cast<std::size_t>(it->second)])));
+              fmt::format("element {} is defined twice (first at {})", e.id[k],
+                          m.where(e.loc[static_cast<std::size_t>(it->second)])));
     const int pid = e.part_index[k];
     const int pi = r.parts.find(pid);
     if (pi < 0) {
       r.error(e.loc[k], kElem, "pid", fmt::format("part {} is not defined", pid));
     } else if (!is_belt_part(pi)) {
-      r.error(e.loc[k], kElem, "pid", fmt::format("part {} is not a seat-belt part (its SECID must be a *SECTION_SEATBELT)", pid));
+      r.error(e.loc[k], kElem, "pid",
+              fmt::format("part {} is not a seat-belt part (its SECID must be a *SECTION_SEATBELT)", pid));
     }
     e.part_index[k] = pi;
     e.nodes[k][0] = node(r, e.nodes[k][0], e.loc[k], kElem, "n1");
@@ -314,7 +345,8 @@ void resolve_belts(Resolver& r) {
     if (const int a = e.nodes[k][0], c = e.nodes[k][1]; a >= 0 && c >= 0) {
       const double* x = m.coordinates.data();
       const double dx = x[3 * c] - x[3 * a], dy = x[3 * c + 1] - x[3 * a + 1], dz = x[3 * c + 2] - x[3 * a + 2];
-      if (dx * dx + dy * dy + dz * dz == 0.0) zero_length.push_back(static_cast<int>(k));  // stored on a spool, checked below
+      if (dx * dx + dy * dy + dz * dz == 0.0)
+        zero_length.push_back(static_cast<int>(k));  // stored on a spool, checked below
     }
     if (e.sbrid[k] != 0 && index_of(b.retractors, e.sbrid[k]) < 0)
       r.error(e.loc[k], kElem, "sbrid", fmt::format("retractor {} is not defined", e.sbrid[k]));
@@ -331,7 +363,8 @@ void resolve_belts(Resolver& r) {
   // Sensors.
   for (std::size_t i = 0; i < b.sensors.size(); ++i) {
     BeltSensor& s = b.sensors[i];
-    if (index_of(b.sensors, s.id) != static_cast<int>(i)) r.error(s.loc, kSen, "sbsid", fmt::format("duplicate sensor id {}", s.id));
+    if (index_of(b.sensors, s.id) != static_cast<int>(i))
+      r.error(s.loc, kSen, "sbsid", fmt::format("duplicate sensor id {}", s.id));
     if (s.node_id > 0) s.node = node(r, s.node_id, s.loc, kSen, "nid");
     if (s.node1_id > 0) s.node1 = node(r, s.node1_id, s.loc, kSen, "nid1");
     if (s.node2_id > 0) s.node2 = node(r, s.node2_id, s.loc, kSen, "nid2");
@@ -346,7 +379,8 @@ void resolve_belts(Resolver& r) {
       if (ids[k] == 0) continue;
       const int s = index_of(b.sensors, ids[k]);
       if (s < 0)
-        r.error(loc, kw, fmt::format("{}{}", prefix, k + 1), fmt::format("*ELEMENT_SEATBELT_SENSOR {} is not defined", ids[k]));
+        r.error(loc, kw, fmt::format("{}{}", prefix, k + 1),
+                fmt::format("*ELEMENT_SEATBELT_SENSOR {} is not defined", ids[k]));
       else
         out.push_back(s);
     }
@@ -355,25 +389,30 @@ void resolve_belts(Resolver& r) {
   // Retractors.
   for (std::size_t i = 0; i < b.retractors.size(); ++i) {
     BeltRetractor& rt = b.retractors[i];
-    if (index_of(b.retractors, rt.id) != static_cast<int>(i)) r.error(rt.loc, kRet, "sbrid", fmt::format("duplicate retractor id {}", rt.id));
+    if (index_of(b.retractors, rt.id) != static_cast<int>(i))
+      r.error(rt.loc, kRet, "sbrid", fmt::format("duplicate retractor id {}", rt.id));
     rt.node = node(r, rt.node_id, rt.loc, kRet, "sbrnid");
     rt.element = element(rt.element_id, rt.loc, kRet, "sbid");
     if (rt.element >= 0 && rt.node >= 0 && !has_node(rt.element, rt.node))
-      r.error(rt.loc, kRet, "sbid", fmt::format("belt element {} does not have the retractor node {}", rt.element_id, rt.node_id));
+      r.error(rt.loc, kRet, "sbid",
+              fmt::format("belt element {} does not have the retractor node {}", rt.element_id, rt.node_id));
     for (std::size_t j = 0; j < i; ++j)
       if (rt.element >= 0 && b.retractors[j].element == rt.element)
-        r.error(rt.loc, kRet, "sbid", fmt::format("belt element {} already has retractor {}", rt.element_id, b.retractors[j].id));
+        r.error(rt.loc, kRet, "sbid",
+                fmt::format("belt element {} already has retractor {}", rt.element_id, b.retractors[j].id));
     rt.sensors = sensors(rt.sensor_ids, rt.loc, kRet, "sid");
     rt.load_curve = curve(r, rt.llcid, rt.loc, kRet, "llcid", false);
     rt.unload_curve = curve(r, rt.ulcid, rt.loc, kRet, "ulcid", true);
     check_monotonic(r, rt.load_curve, rt.loc, kRet, "llcid");
     check_monotonic(r, rt.unload_curve, rt.loc, kRet, "ulcid");
-    if (rt.lfed > 0.0 && rt.element >= 0 && rt.node >= 0) rt.stored = stored_chain(b, r.m.coordinates, rt.node, rt.element);
+    if (rt.lfed > 0.0 && rt.element >= 0 && rt.node >= 0)
+      rt.stored = stored_chain(b, r.m.coordinates, rt.node, rt.element);
   }
   // A zero-length element must be stored on a retractor's spool (a chain from its node, LFED > 0).
   for (const int k : zero_length) {
     bool stored = false;
-    for (const BeltRetractor& rt : b.retractors) stored = stored || std::find(rt.stored.begin(), rt.stored.end(), k) != rt.stored.end();
+    for (const BeltRetractor& rt : b.retractors)
+      stored = stored || std::find(rt.stored.begin(), rt.stored.end(), k) != rt.stored.end();
     if (!stored)
       r.error(e.loc[k], kElem, "n2",
               fmt::format("element {} has coincident nodes (zero length) and is not stored on a retractor: a stored "
@@ -383,26 +422,31 @@ void resolve_belts(Resolver& r) {
   // Sliprings.
   for (std::size_t i = 0; i < b.sliprings.size(); ++i) {
     BeltSlipring& s = b.sliprings[i];
-    if (index_of(b.sliprings, s.id) != static_cast<int>(i)) r.error(s.loc, kRing, "sbsrid", fmt::format("duplicate slipring id {}", s.id));
+    if (index_of(b.sliprings, s.id) != static_cast<int>(i))
+      r.error(s.loc, kRing, "sbsrid", fmt::format("duplicate slipring id {}", s.id));
     s.node = node(r, s.node_id, s.loc, kRing, "sbrnid");
     s.element1 = element(s.element1_id, s.loc, kRing, "sbid1");
     s.element2 = element(s.element2_id, s.loc, kRing, "sbid2");
     if (s.element1 >= 0 && s.node >= 0 && !has_node(s.element1, s.node))
-      r.error(s.loc, kRing, "sbid1", fmt::format("belt element {} does not have the slipring node {}", s.element1_id, s.node_id));
+      r.error(s.loc, kRing, "sbid1",
+              fmt::format("belt element {} does not have the slipring node {}", s.element1_id, s.node_id));
     if (s.element2 >= 0 && s.node >= 0 && !has_node(s.element2, s.node))
-      r.error(s.loc, kRing, "sbid2", fmt::format("belt element {} does not have the slipring node {}", s.element2_id, s.node_id));
+      r.error(s.loc, kRing, "sbid2",
+              fmt::format("belt element {} does not have the slipring node {}", s.element2_id, s.node_id));
   }
   // Pretensioners.
   for (std::size_t i = 0; i < b.pretensioners.size(); ++i) {
     BeltPretensioner& p = b.pretensioners[i];
-    if (index_of(b.pretensioners, p.id) != static_cast<int>(i)) r.error(p.loc, kPre, "sbprid", fmt::format("duplicate pretensioner id {}", p.id));
+    if (index_of(b.pretensioners, p.id) != static_cast<int>(i))
+      r.error(p.loc, kPre, "sbprid", fmt::format("duplicate pretensioner id {}", p.id));
     p.sensors = sensors(p.sensor_ids, p.loc, kPre, "sbsid");
     if (p.acts_on_spring()) {
       const auto& ids = r.m.discretes.id;
       const auto it = std::find(ids.begin(), ids.end(), p.retractor_id);
       p.discrete = it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
       if (p.discrete < 0)
-        r.error(p.loc, kPre, "sbrid", fmt::format("*ELEMENT_DISCRETE {} (the spring of SBPRTY 2 and 3) is not defined", p.retractor_id));
+        r.error(p.loc, kPre, "sbrid",
+                fmt::format("*ELEMENT_DISCRETE {} (the spring of SBPRTY 2 and 3) is not defined", p.retractor_id));
       if (p.ptlcid > 0) p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", true);  // read, unused by types 2 and 3
     } else {
       p.retractor = index_of(b.retractors, p.retractor_id);

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "test_deck_util.hpp"
 
 namespace hbm {
@@ -28,8 +30,8 @@ std::string elem(const char* eid, const char* pid, const char* n1, const char* n
 }
 
 /// A belt from the retractor node 1 over the ring node 3 to node 4.
-std::string belt_deck(const std::string& extra = "", const std::string& mat = "",
-                      const std::string& ring = "", const std::string& elements = "") {
+std::string belt_deck(const std::string& extra = "", const std::string& mat = "", const std::string& ring = "",
+                      const std::string& elements = "") {
   std::string s = "*KEYWORD\n*NODE\n" + node_line(1, 0, 0, 0) + node_line(2, 10, 0, 0) + node_line(3, 20, 0, 0) +
                   node_line(4, 20, 10, 0);
   s += curve(7, {{"0.0", "0.0"}, {"0.1", "10.0"}});
@@ -38,9 +40,9 @@ std::string belt_deck(const std::string& extra = "", const std::string& mat = ""
   s += "*PART\nbelt\n" + cols({"1", "3", "4"});
   s += "*SECTION_SEATBELT\n" + cols({"3", "1.5", "1.2"});
   s += "*MAT_SEATBELT\n" + (mat.empty() ? cols({"4", "1e-5", "7", "0", "5.0", "2.0", "0.1"}) : mat);
-  s += "*ELEMENT_SEATBELT\n" +
-       (elements.empty() ? elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") + elem("3", "1", "3", "4", "0", "2.5")
-                         : elements);
+  s += "*ELEMENT_SEATBELT\n" + (elements.empty() ? elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") +
+                                                       elem("3", "1", "3", "4", "0", "2.5")
+                                                 : elements);
   s += "*ELEMENT_SEATBELT_SENSOR\n" + cols({"1", "3"}) + cols({"2.0"});
   s += "*ELEMENT_SEATBELT_RETRACTOR\n" + cols({"1", "1", "1", "1"}) + cols({"0.5", "3.0", "8", "0", "10.0"});
   s += "*ELEMENT_SEATBELT_SLIPRING\n" + (ring.empty() ? cols({"1", "2", "3", "0.3", "3", "", "0.35"}) : ring);
@@ -100,8 +102,9 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   auto e = errors_of(d, belt_deck("", cols({"4", "1e-5", "7", "0", "5.0", "", "", "200."})));
   EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT", "e", "not computed")) << test::dump(e);
   // A 2D belt element (N3, N4) in a part whose material is a 1D *MAT_SEATBELT.
-  e = errors_of(d, belt_deck("", "", "", elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") +
-                                            elem("3", "1", "3", "4", "0", "0.0", "2", "1")));
+  e = errors_of(d, belt_deck("", "", "",
+                             elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") +
+                                 elem("3", "1", "3", "4", "0", "0.0", "2", "1")));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "pid", "*MAT_SEATBELT_2D")) << test::dump(e);
   // Orientation-dependent friction on the slipring.
   e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "3", "", "", "4"}) + cols({"0.5"})));
@@ -109,10 +112,12 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   // Pretensioner types that are not computed (6, 7, 9), and limits on the types they do not apply to.
   for (const char* t : {"6", "7", "9"}) {
     e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", t, "1"}) + cols({"1", "0.5", "9"})));
-    EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbprty", fmt::format("SBPRTY {} is not computed", t)))
+    EXPECT_TRUE(
+        has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbprty", fmt::format("SBPRTY {} is not computed", t)))
         << test::dump(e);
   }
-  e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "1", "1"}) + cols({"1", "0.5", "9", "2.0"})));
+  e = errors_of(d,
+                belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "1", "1"}) + cols({"1", "0.5", "9", "2.0"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "lmtfrc", "SBPRTY 5 and 8 only")) << test::dump(e);
   // SBPRTY 2/3 name an *ELEMENT_DISCRETE spring: a retractor id that is no spring is refused.
   e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "3", "1"}) + cols({"1", "0.5"})));
@@ -125,19 +130,19 @@ TEST(DeckBelts, RetractorFindsItsStoredElements) {
   // length, so the chain ends before it.
   TempDir d;
   const std::string nodes = "*NODE\n" + node_line(5, 0, 0, 0) + node_line(6, 0, 0, 0) + node_line(7, -5, 0, 0);
-  const Model m = read_text(d, belt_deck(nodes, "", "", elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") +
-                                                             elem("3", "1", "3", "4", "0", "2.5") + elem("4", "1", "1", "5") +
-                                                             elem("5", "1", "5", "6") + elem("6", "1", "6", "7")));
+  const Model m = read_text(
+      d, belt_deck(nodes, "", "",
+                   elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") + elem("3", "1", "3", "4", "0", "2.5") +
+                       elem("4", "1", "1", "5") + elem("5", "1", "5", "6") + elem("6", "1", "6", "7")));
   ASSERT_EQ(m.belts.retractors.size(), 1u);
   EXPECT_EQ(m.belts.retractors[0].stored, (std::vector<int>{3, 4}));
 }
 
 TEST(DeckBelts, PretensionerTypesFiveAndEightWithLimits) {
   TempDir d;
-  const Model m = test::read_text(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "5", "1"}) +
-                                               cols({"1", "0.5", "9", "2.5", "30.0"}) +
-                                               "*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"3", "8", "1"}) +
-                                               cols({"1", "0.5", "9", "3.0"})));
+  const Model m = test::read_text(
+      d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "5", "1"}) + cols({"1", "0.5", "9", "2.5", "30.0"}) +
+                   "*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"3", "8", "1"}) + cols({"1", "0.5", "9", "3.0"})));
   const auto& p = m.belts.pretensioners;
   ASSERT_EQ(p.size(), 3u);
   EXPECT_EQ(p[1].type, BeltPretensioner::Type::pull_in_limited);
@@ -156,7 +161,8 @@ TEST(DeckBelts, BadValuesAndIdsNameTheField) {
   EXPECT_TRUE(has_error(e, 0, "*MAT_SEATBELT", "llcid", "curve 77 is not defined")) << test::dump(e);
   // The slipring node is not on element 2.
   e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "4"})));
-  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "sbid1", "does not have the slipring node 4")) << test::dump(e);
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "sbid1", "does not have the slipring node 4"))
+      << test::dump(e);
   // Unknown element of a slipring.
   e = errors_of(d, belt_deck("", "", cols({"1", "2", "9", "0.3", "3"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "sbid2", "element 9 is not defined")) << test::dump(e);
@@ -168,10 +174,13 @@ TEST(DeckBelts, BadValuesAndIdsNameTheField) {
                              cols({"1.0", "1.0", "1.0", "1.0"}) + "*ELEMENT_SEATBELT\n" + elem("5", "2", "1", "3")));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "pid", "not a seat-belt part")) << test::dump(e);
   // A belt part whose material is not *MAT_SEATBELT.
-  e = errors_of(d, belt_deck("*PART\nother\n" + cols({"2", "3", "40"}) + "*MAT_ELASTIC\n" + cols({"40", "1e-6", "1.0", "0.3"})));
+  e = errors_of(
+      d, belt_deck("*PART\nother\n" + cols({"2", "3", "40"}) + "*MAT_ELASTIC\n" + cols({"40", "1e-6", "1.0", "0.3"})));
   EXPECT_TRUE(has_error(e, 0, "*PART", "mid", "needs a *MAT_SEATBELT")) << test::dump(e);
   // Negative slack.
-  e = errors_of(d, belt_deck("", "", "", elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") + elem("3", "1", "3", "4", "0", "-1.0")));
+  e = errors_of(
+      d, belt_deck("", "", "",
+                   elem("1", "1", "1", "2", "1") + elem("2", "1", "2", "3") + elem("3", "1", "3", "4", "0", "-1.0")));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "slen", "must not be negative")) << test::dump(e);
   // A zero-length element that is not on a retractor's spool (at the ring node 3, not the retractor node 1).
   e = errors_of(d, belt_deck("*NODE\n" + node_line(5, 20, 0, 0) + "*ELEMENT_SEATBELT\n" + elem("6", "1", "3", "5")));
@@ -181,11 +190,10 @@ TEST(DeckBelts, BadValuesAndIdsNameTheField) {
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SENSOR", "sbstyp", "SBSTYP 7")) << test::dump(e);
 }
 
-
 /// A 2 x 2 strip of 2D belt elements (x along the belt, 20 mm long, 10 + 20 mm
 /// wide) of part 5 with *MAT_SEATBELT_2D 6; `mat3`/`mat4`: its cards 3 and 4.
 std::string belt_2d_deck(const std::string& mat3 = "", const std::string& mat4 = "", const std::string& extra = "",
-                         const char* thick = "1.2") {
+                         const char* thick = "1.2", bool rotated = false) {
   std::string s = "*KEYWORD\n*NODE\n";
   const double y[3] = {0.0, 10.0, 30.0};
   for (int i = 0; i < 3; ++i)
@@ -198,8 +206,10 @@ std::string belt_2d_deck(const std::string& mat3 = "", const std::string& mat4 =
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
       const int n1 = 11 + 3 * i + j;
-      s += elem(std::to_string(1 + 2 * i + j).c_str(), "5", std::to_string(n1).c_str(), std::to_string(n1 + 3).c_str(),
-                "0", "0.0", std::to_string(n1 + 4).c_str(), std::to_string(n1 + 1).c_str());
+      std::array<int, 4> q{n1, n1 + 3, n1 + 4, n1 + 1};  // N1 -> N2 along the belt (x)
+      if (rotated) q = {n1 + 1, n1, n1 + 3, n1 + 4};     // N2 -> N3 along the belt
+      s += elem(std::to_string(1 + 2 * i + j).c_str(), "5", std::to_string(q[0]).c_str(), std::to_string(q[1]).c_str(),
+                "0", "0.0", std::to_string(q[2]).c_str(), std::to_string(q[3]).c_str());
     }
   return s + extra + "*END\n";
 }
@@ -241,9 +251,28 @@ TEST(DeckBelts, TwoDimensionalBeltBecomesMembranesAndEdgeElements) {
   // Ids: 10 EID + 1 for the N1-N2 edge, 10 EID + 3 for N4-N3 (element 1: nodes 11-14 and 12-15).
   EXPECT_EQ(b.elements.id[0], 11);
   EXPECT_EQ(b.elements.id[1], 13);
+  EXPECT_DOUBLE_EQ(fp.beta, 0.0);
+  // The same strip numbered with N2 -> N3 along the belt: the same strands and shares (the rows
+  // across the belt are the narrower family), the fabric's a-axis turned by 90 degrees, edge ids
+  // 10 EID + 2 (N2-N3) and 10 EID + 4 (N1-N4).
+  const Model rot = read_text(d, belt_2d_deck("", "", "", "1.2", true));
+  const auto& rf =
+      std::get<MatFabricParams>(rot.materials[static_cast<std::size_t>(rot.parts[0].material_index)].params);
+  EXPECT_DOUBLE_EQ(rf.beta, 90.0);
+  EXPECT_DOUBLE_EQ(rf.rho, fp.rho);
+  ASSERT_EQ(rot.belts.elements.size(), 6u);
+  for (std::size_t e = 0; e < 6; ++e) {
+    const auto& n = rot.belts.elements.nodes[e];
+    EXPECT_EQ(n[1] - n[0], 3) << "an edge along x";  // node index 3 i + j
+    const int j = n[0] % 3;
+    EXPECT_DOUBLE_EQ(rot.belts.elements.share[e], (j == 0 ? 5.0 : j == 1 ? 15.0 : 10.0) / 30.0);
+  }
+  EXPECT_EQ(rot.belts.elements.id[0], 12);
+  EXPECT_EQ(rot.belts.elements.id[1], 14);
   // GAB given.
   const Model g = read_text(d, belt_2d_deck("", cols({"0.05"})));
-  EXPECT_DOUBLE_EQ(std::get<MatFabricParams>(g.materials[static_cast<std::size_t>(g.parts[0].material_index)].params).gab, 0.05);
+  EXPECT_DOUBLE_EQ(
+      std::get<MatFabricParams>(g.materials[static_cast<std::size_t>(g.parts[0].material_index)].params).gab, 0.05);
 }
 
 TEST(DeckBelts, TwoDimensionalBeltRefusals) {
@@ -269,8 +298,10 @@ TEST(DeckBelts, TwoDimensionalBeltRefusals) {
   e = errors_of(d, belt_2d_deck("", "", "*ELEMENT_SHELL\n" + cols({"90", "5", "11", "14", "15", "12"}, 8)));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SHELL", "pid", "seat-belt part")) << test::dump(e);
   // An internal edge id that another belt element has (10 EID + 1 = 11).
-  e = errors_of(d, belt_2d_deck("", "", "*NODE\n" + node_line(40, 0, 50, 0) + "*ELEMENT_SEATBELT\n" + elem("11", "5", "11", "40")));
-  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "eid", "10 EID + 1")) << test::dump(e);
+  e = errors_of(
+      d,
+      belt_2d_deck("", "", "*NODE\n" + node_line(40, 0, 50, 0) + "*ELEMENT_SEATBELT\n" + elem("11", "5", "11", "40")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT", "eid", "10 EID + 1 to 4")) << test::dump(e);
 }
 
 }  // namespace
