@@ -111,14 +111,37 @@ bool read_card1(Keyword& kw, Airbag& ab) {
   return true;
 }
 
-/// CV and CP: constant heat capacities, 0 < CV < CP.
+/// CV and CP: constant heat capacities, 0 < CV < CP; CV = 0 selects the
+/// temperature-dependent heats of the TEXT A B MW GASC card (CP then unused).
 void read_heats(const Card& c, Airbag& ab) {
   ab.cv = c.real(0, 0.0), ab.cp = c.real(1, 0.0);
-  if (ab.cv == 0.0)
-    c.error(0, "CV = 0 (temperature-dependent heat capacities from A, B, MW, GASC) is not supported by hbm");
-  else if (ab.cv < 0.0)
-    c.error(0, "CV must be > 0");
+  ab.variable_heats = ab.cv == 0.0;
+  if (ab.variable_heats) return;
+  if (ab.cv < 0.0) c.error(0, "CV must be > 0 (or 0: heat capacities from A, B, MW, GASC)");
   if (!(ab.cp > ab.cv)) c.error(1, fmt::format("CP {} must exceed CV {} (gamma = CP/CV > 1)", ab.cp, ab.cv));
+}
+
+/// TEXT A B MW GASC from fields first..first+4 (CV = 0): per mole cp = A + B T,
+/// cv = cp - GASC, so cv > 0 needs A > GASC; B < 0 (cv falling with T) is refused.
+void read_variable_heats(Keyword& kw, const Card& c, std::size_t first, Airbag& ab) {
+  ab.text = c.real(first, 0.0), ab.heat_a = c.real(first + 1, 0.0), ab.heat_b = c.real(first + 2, 0.0);
+  ab.mw = c.real(first + 3, 0.0), ab.gasc = c.real(first + 4, 0.0);
+  if (ab.text < 0.0) c.error(first, "TEXT (ambient temperature) must not be negative");
+  if (!(ab.mw > 0.0)) c.error(first + 3, "MW (molecular weight of the gas) must be > 0 when CV = 0");
+  if (!(ab.gasc > 0.0)) c.error(first + 4, "GASC (universal gas constant) must be > 0 when CV = 0");
+  if (!(ab.heat_a > ab.gasc))
+    c.error(first + 1, fmt::format("A {} must exceed GASC {} (the molar cv = A - GASC + B T must be > 0)", ab.heat_a,
+                                   ab.gasc));
+  if (ab.heat_b < 0.0)
+    c.error(first + 2, "B < 0 is not supported by hbm (cv = (A - GASC + B T)/MW would fall to 0 at high T)");
+  // The bag starts with the ambient gas PE, RO, so at T = PE MW / (RO GASC); TEXT is that temperature.
+  if (ab.text > 0.0 && ab.pe > 0.0 && ab.ro > 0.0 && ab.mw > 0.0 && ab.gasc > 0.0) {
+    const double t0 = ab.pe * ab.mw / (ab.ro * ab.gasc);
+    if (std::abs(ab.text / t0 - 1.0) > 1e-3)
+      kw.ctx.warn(kw.ref(c.line()), fmt::format("TEXT {} differs from the ambient gas temperature PE MW / (RO GASC) = "
+                                                "{:.6g}: hbm starts the bag from PE and RO",
+                                                ab.text, t0));
+  }
 }
 
 void read_ambient(const Card& c, std::size_t pe, std::size_t ro, Airbag& ab) {
@@ -148,7 +171,12 @@ void read_simple(Keyword& kw) {
     const Card c3(kw, *l3, kSimple3);
     ab.outflow_curve_id = c3.id(0, IdKind::curve);
     if (ab.outflow_curve_id < 0) c3.error(0, "LOU must be a curve id (mass flow out vs gauge pressure) or 0");
-    ignored_if_given(kw, c3, 1, 5, "used only with CV = 0 (hbm takes CV and CP of card 2)");
+    if (ab.variable_heats)
+      read_variable_heats(kw, c3, 1, ab);
+    else
+      ignored_if_given(kw, c3, 1, 5, "used only with CV = 0 (hbm takes CV and CP of card 2)");
+  } else if (ab.variable_heats) {
+    c2.error(0, "CV = 0 needs card 3 (LOU TEXT A B MW GASC) with the heat capacity data");
   }
   ctx.model.airbags.bags.push_back(std::move(ab));
   kw.reject_extra_rows();
@@ -178,7 +206,7 @@ void read_wang_nefske(Keyword& kw) {
                 "give the mass flow rate curve");
   else if (ab.mdot_curve_id < 0)
     c2.error(4, "LCMT must be a curve id (inflator mass flow rate vs time)");
-  refuse_real(c2, 5, 0.0, "TVOL (inflator tank volume)");
+  refuse_real(c2, 5, 0.0, "TVOL (inflator tank volume: LCMT would be a tank pressure curve)");
   refuse_curve(c2, 6, "LCDT (inflator temperature rate curve)");
   refuse_real(c2, 7, 0.0, "IABT (initial bag temperature; hbm starts from the ambient gas PE, RO)");
 
@@ -207,11 +235,18 @@ void read_wang_nefske(Keyword& kw) {
   refuse_real(c4, 4, 0.0, "POVER (initial overpressure)");
   ab.ppop = c4.real(5, 0.0);
   if (ab.ppop < 0.0) c4.error(5, "PPOP (gauge pressure opening the vents) must not be negative");
-  const int opt = c4.whole(6, 1);
+  const int opt = c4.whole(6, 0);
+  ab.opt = opt;
   if (opt != 0 && opt != 1)
     c4.error(6, fmt::format("OPT {} is not supported by hbm (1: Wang-Nefske orifice without blockage; 2 blockage, "
                             "3-6 Graefe-Krummheuer-Siejak or porous-medium leakage, 7-8 volume outflow curve)",
                             opt));
+  // OPT 1: the fabric leaks through *MAT_FABRIC FLC FAC, and CP23, AP23 are set to zero.
+  if (opt == 1 && (ab.leak_coef != 0.0 || ab.leak_area != 0.0)) {
+    ctx.warn(kw.ref(l4->number), "OPT 1: CP23 and AP23 are set to zero (the fabric leakage comes from the "
+                                 "*MAT_FABRIC FLC and FAC of the bag's parts)");
+    ab.leak_coef = ab.leak_area = 0.0;
+  }
   refuse_curve(c4, 7, "KNKDN (knock-down pressure scale curve)");
 
   // What follows: the inflator card (IOC ...) and the CV = 0 card (TEXT ...),
@@ -229,8 +264,13 @@ void read_wang_nefske(Keyword& kw) {
     const Card c5(kw, s5.line(), kWang5);
     ignored_if_given(kw, c5, 0, 5, "the inflator tank model is used only with LCMT 0 (hbm takes the LCMT curve)");
     const Card c6(kw, s6.line(), kWang6);
-    ignored_if_given(kw, c6, 0, 4, "used only with CV = 0 (hbm takes CV and CP of card 2)");
+    if (ab.variable_heats)
+      read_variable_heats(kw, c6, 0, ab);
+    else
+      ignored_if_given(kw, c6, 0, 4, "used only with CV = 0 (hbm takes CV and CP of card 2)");
     refuse_real(c6, 5, 0.0, "HCONV (convective heat loss)");
+  } else if (ab.variable_heats && rest.size() == tail) {
+    c2.error(0, "CV = 0 needs cards 5 and 6 (IOC ... and TEXT A B MW GASC HCONV) with the heat capacity data");
   } else if (rest.size() != tail) {
     const int at = rest.empty() ? l4->number : rest.front().number;
     ctx.error(at, "",

@@ -4,6 +4,9 @@
 // S06, *MAT_RIGID (020), each with _TITLE. Range checks that make a law meaningless (density,
 // moduli, Poisson ratio, stiffness) are errors here.
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <optional>
 
 #include "decks/card.hpp"
@@ -277,7 +280,20 @@ void read_fabric(Keyword& kw) {
     if (p.aopt != 0.0 && p.aopt != 2.0 && p.aopt != 3.0)
       c3->error(0, p.aopt < 0.0 ? "AOPT < 0 (coordinate system id) is not supported"
                                 : "AOPT must be 0, 2 or 3 (1 and 4 are for solids)");
-    if (p.flc < 0.0 || p.fac < 0.0) c3->error(p.flc < 0.0 ? 1 : 2, "FLC/FAC < 0 (curve ids) are not supported");
+    p.card3_loc = kw.ctx.loc(c3->line());
+    // FLC < 0: |FLC| is a curve of time; FAC < 0: |FAC| a curve of absolute pressure
+    // (used by *AIRBAG_WANG_NEFSKE OPT 1, resolved in decks/resolve_airbags.cpp).
+    for (const std::size_t i : {1u, 2u}) {
+      double& v = i == 1 ? p.flc : p.fac;
+      if (v >= 0.0) continue;
+      if (v != std::floor(v)) {
+        c3->error(i, fmt::format("{} < 0 must be a curve id (a whole number)", i == 1 ? "FLC" : "FAC"));
+      } else {
+        (i == 1 ? p.flc_curve_id : p.fac_curve_id) =
+            static_cast<int>(-v) + static_cast<int>(kw.ctx.offset(IdKind::curve));
+      }
+      v = 0.0;
+    }
     if (p.ela < 0.0) c3->error(3, "ELA must be >= 0");
     if (p.lnrc != 0.0 && p.lnrc != 1.0) c3->error(4, "LNRC must be 0 or 1");
     const int form = static_cast<int>(p.form);

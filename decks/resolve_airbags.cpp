@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <map>
 #include <utility>
+#include <variant>
 
 #include "decks/resolve.hpp"
 #include "solver/segment_geometry.hpp"
@@ -52,6 +53,80 @@ std::string surface_problem(const Model& m, const std::vector<std::array<int, 4>
   return {};
 }
 
+/// A segment's corner nodes sorted (to match a segment to a shell element).
+std::array<int, 4> sorted_nodes(std::array<int, 4> s) {
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+/// The *MAT_FABRIC of a part with FLC or FAC given (a constant or a curve), else null.
+const MatFabricParams* leaky_fabric(const Model& m, int part) {
+  if (part < 0) return nullptr;
+  const int k = m.parts[static_cast<std::size_t>(part)].material_index;
+  if (k < 0) return nullptr;
+  const auto* f = std::get_if<MatFabricParams>(&m.materials[static_cast<std::size_t>(k)].params);
+  if (!f) return nullptr;
+  const bool flc = f->flc != 0.0 || f->flc_curve_id != 0, fac = f->fac != 0.0 || f->fac_curve_id != 0;
+  return flc || fac ? f : nullptr;
+}
+
+/// Fabric porosity of a bag (docs/theory/airbags.md "Outflow"): with WN OPT 1 each
+/// *MAT_FABRIC of the surface's parts with FLC and FAC becomes a porous group;
+/// otherwise FLC/FAC on the bag's parts are reported as unused.
+/// `segment_part` holds each segment's part index (-1: not a shell's).
+void resolve_porosity(Resolver& r, Airbag& ab, int kw, const std::vector<int>& segment_part) {
+  const Model& m = r.m;
+  ab.porous.clear();
+  ab.segment_porous.assign(ab.segments.size(), -1);
+  const bool active = ab.kind == Airbag::Kind::wang_nefske && ab.opt == 1;
+  std::vector<int> group_of_material(m.materials.size(), -2);  // -2: not seen yet, -1: not porous
+  bool unused_warned = false;
+  for (std::size_t s = 0; s < ab.segments.size(); ++s) {
+    const MatFabricParams* f = leaky_fabric(m, segment_part[s]);
+    if (!f) continue;
+    const int k = m.parts[static_cast<std::size_t>(segment_part[s])].material_index;
+    const Material& mat = m.materials[static_cast<std::size_t>(k)];
+    if (!active) {
+      if (!unused_warned)
+        r.ctx.warn(Ref{ab.loc, kw},
+                   fmt::format("airbag {}: FLC/FAC of *MAT_FABRIC {} not used: the fabric porosity applies to "
+                               "*AIRBAG_WANG_NEFSKE with OPT 1",
+                               ab.id, mat.id));
+      unused_warned = true;
+      continue;
+    }
+    int& g = group_of_material[static_cast<std::size_t>(k)];
+    if (g == -2) {
+      g = -1;
+      const auto mk = r.ctx.keyword_index.find(mat.keyword);
+      const Ref ref{f->card3_loc, mk == r.ctx.keyword_index.end() ? -1 : mk->second};
+      const int fvopt = static_cast<int>(f->fvopt);
+      if (fvopt != 0 && fvopt != 1) {
+        r.error(f->card3_loc, mat.keyword, "fvopt",
+                fmt::format("FVOPT {} is not supported for the porosity of airbag {} (0 or 1: Wang-Nefske orifice "
+                            "without blockage)",
+                            fvopt, ab.id));
+        continue;
+      }
+      const bool has_flc = f->flc != 0.0 || f->flc_curve_id != 0, has_fac = f->fac != 0.0 || f->fac_curve_id != 0;
+      if (!has_flc || !has_fac) {
+        r.ctx.warn(ref, fmt::format("*MAT_FABRIC {}: {} is 0, so its fabric does not leak (leak area FLC FAC A)",
+                                    mat.id, has_flc ? "FAC" : "FLC"));
+        continue;
+      }
+      Airbag::PorousFabric pf;
+      pf.material = k;
+      pf.flc = f->flc, pf.fac = f->fac;
+      pf.flc_curve = r.curve(f->flc_curve_id, ref, "flc", true);
+      pf.fac_curve = r.curve(f->fac_curve_id, ref, "fac", true);
+      g = static_cast<int>(ab.porous.size());
+      ab.porous.push_back(pf);
+    }
+    ab.segment_porous[s] = g;
+  }
+  if (ab.porous.empty()) ab.segment_porous.clear();
+}
+
 }  // namespace
 
 void resolve_airbags(Resolver& r) {
@@ -77,6 +152,7 @@ void resolve_airbags(Resolver& r) {
 
     // The surface.
     ab.segments.clear();
+    std::vector<int> segment_part;  // each segment's shell part (-1: none)
     if (ab.sidtyp == 0) {
       ab.set_index = r.segment_sets.find(ab.sid);
       if (ab.set_index < 0) {
@@ -84,6 +160,15 @@ void resolve_airbags(Resolver& r) {
         continue;
       }
       ab.segments = r.m.segment_sets[static_cast<std::size_t>(ab.set_index)].segments;
+      segment_part.assign(ab.segments.size(), -1);
+      if (ab.kind == Airbag::Kind::wang_nefske) {  // a segment on a shell takes its part (for the porosity)
+        std::map<std::array<int, 4>, int> part_of;
+        for (std::size_t e = 0; e < r.m.shells.size(); ++e)
+          if (leaky_fabric(r.m, r.m.shells.part_index[e])) part_of[sorted_nodes(r.m.shells.nodes[e])] = r.m.shells.part_index[e];
+        if (!part_of.empty())
+          for (std::size_t s = 0; s < ab.segments.size(); ++s)
+            if (const auto it = part_of.find(sorted_nodes(ab.segments[s])); it != part_of.end()) segment_part[s] = it->second;
+      }
     } else {
       ab.set_index = r.part_sets.find(ab.sid);
       if (ab.set_index < 0) {
@@ -92,8 +177,10 @@ void resolve_airbags(Resolver& r) {
       }
       const std::vector<int>& parts = r.m.part_sets[static_cast<std::size_t>(ab.set_index)].parts;
       for (std::size_t e = 0; e < r.m.shells.size(); ++e)
-        if (std::find(parts.begin(), parts.end(), r.m.shells.part_index[e]) != parts.end())
+        if (std::find(parts.begin(), parts.end(), r.m.shells.part_index[e]) != parts.end()) {
           ab.segments.push_back(r.m.shells.nodes[e]);
+          segment_part.push_back(r.m.shells.part_index[e]);
+        }
     }
     if (ab.segments.empty()) {
       r.error(ab.loc, ab.keyword, "sid",
@@ -116,6 +203,7 @@ void resolve_airbags(Resolver& r) {
     } else if (!(v > 0.0)) {
       r.error(ab.loc, ab.keyword, "sid", fmt::format("airbag {}: the surface encloses no volume", ab.id));
     }
+    resolve_porosity(r, ab, kw, segment_part);
   }
 }
 

@@ -19,6 +19,9 @@ struct AirbagState {
   double energy = 0.0;        ///< internal energy of the gas, m cv T
   double inflow = 0.0;        ///< inflator mass flow rate of the last step
   double outflow = 0.0;       ///< vent + leakage (+ LOU/LCEFR) mass flow rate of the last step
+  double fabric_leak = 0.0;   ///< the part of `outflow` through the *MAT_FABRIC porosity (WN OPT 1)
+  double mass_leaked = 0.0;   ///< fabric porosity mass out since t = 0 (included in mass_out)
+  double porous_area = 0.0;   ///< current area of the porous fabric segments
   double mass_in = 0.0, mass_out = 0.0;          ///< accumulated since t = 0
   double enthalpy_in = 0.0, enthalpy_out = 0.0;  ///< accumulated since t = 0
   double gas_work = 0.0;      ///< work done by the gas on the fabric, int p dV (trapezoidal)
@@ -44,12 +47,25 @@ class Airbags {
   double gas_work() const;
 
  private:
+  /// The gas per unit mass: cv(T) = c0 + c1 T (c1 = 0: constant CV; CV = 0: (A - GASC + B T)/MW),
+  /// cp = cv + r; energy e(T) = c0 T + c1 T^2 / 2 (zero at T = 0), enthalpy h = e + r T.
+  struct Gas {
+    double c0 = 0.0, c1 = 0.0, r = 0.0;
+    double cv(double t) const { return c0 + c1 * t; }
+    double gamma(double t) const { return 1.0 + r / cv(t); }
+    double e(double t) const { return (c0 + 0.5 * c1 * t) * t; }
+    double h(double t) const { return e(t) + r * t; }
+  };
   struct Bag {
     const Airbag* def = nullptr;
-    double gamma = 1.4, r = 0.0;  ///< cp / cv and the gas constant cp - cv
+    Gas gas;
     AirbagState s;
+    std::vector<double> porous_area;  ///< per porous group (Airbag::porous), start of the step
+    std::vector<double> porous_next;  ///< the same on the new geometry (scratch, no allocation per cycle)
   };
-  double outflow_rate(const Bag& b) const;
+  /// Mass flow rate out (vents, fabric leakage, LOU/LCEFR) from the state at the start of
+  /// the step at time t0; `fabric` receives the *MAT_FABRIC porosity part of it.
+  double outflow_rate(const Bag& b, double t0, double& fabric) const;
   std::vector<Bag> bags_;
   const Model* model_ = nullptr;
 };

@@ -44,6 +44,24 @@ struct Airbag {
   // Extra outflow: mass flow rate vs gauge pressure (SIMPLE LOU, WN LCEFR).
   int outflow_curve_id = 0, outflow_curve = -1;
 
+  // Fabric porosity (WN OPT 1): the bag's segments on parts whose *MAT_FABRIC has
+  // FLC and FAC leak through FLC(t) FAC(p) times their current area, with the vent's
+  // orifice law. One entry per material (FLC, FAC are material constants).
+  int opt = 0;  ///< WN OPT as read (0: CP23/AP23 leakage; 1: *MAT_FABRIC porosity)
+  struct PorousFabric {
+    int material = -1;         ///< index into Model::materials
+    double flc = 0.0, fac = 0.0;
+    int flc_curve = -1;        ///< FLC < 0: |FLC| vs time (index)
+    int fac_curve = -1;        ///< FAC < 0: |FAC| vs absolute pressure (index)
+  };
+  std::vector<PorousFabric> porous;
+  std::vector<int> segment_porous;  ///< per segment: index into porous, -1 not porous (empty: none)
+
+  // CV = 0: temperature-dependent heats from SIMPLE card 3 / WN card 6 (per mole:
+  // cp = A + B T, cv = cp - GASC; per unit mass divided by MW).
+  bool variable_heats = false;
+  double heat_a = 0.0, heat_b = 0.0, mw = 0.0, gasc = 0.0, text = 0.0;
+
   // Ambient gas (also the initial content of the bag).
   double pe = 0.0, ro = 0.0;
   double gc = 1.0;  ///< WN GC: gravitational conversion constant (1 in consistent units)

@@ -33,6 +33,11 @@ struct MatFabricParams {
   double rho = 0, ea = 0, eb = 0, ec = 0, prba = 0, prca = 0, prcb = 0;
   double gab = 0, gbc = 0, gca = 0, cse = 0, el = 0, prl = 0, lratio = 0, damp = 0;
   double aopt = 0, flc = 0, fac = 0, ela = 0, lnrc = 0, form = 0, fvopt = 0, tsrfac = 0;
+  /// FLC < 0 / FAC < 0: curve ids |FLC| (leakage coefficient vs time) and |FAC| (area
+  /// coefficient vs absolute pressure), include offset applied; flc / fac are then 0.
+  /// Used by *AIRBAG_WANG_NEFSKE OPT 1 (fabric porosity, docs/theory/airbags.md).
+  int flc_curve_id = 0, fac_curve_id = 0;
+  SourceLoc card3_loc;  ///< the card of FLC FAC FVOPT (for messages)
   int rgbrth = 0, a0ref = 0;
   std::array<double, 3> a{1, 0, 0}, v{0, 0, 0}, d{0, 1, 0};  ///< AOPT vectors (A1-A3, V1-V3, D1-D3)
   double beta = 0;                                   ///< degrees

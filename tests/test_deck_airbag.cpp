@@ -86,7 +86,8 @@ TEST(DeckAirbag, WangNefskeWithOptionalCardsPopAndJetting) {
   TempDir d;
   const std::string wn2 = cols({"718.0", "1005.0", "600.0", "0", "3"});
   const std::string wn3 = cols({"0.7", "0", "0.002", "0", "1.0", "0", "1.0e-4"});
-  const std::string wn4 = cols({"1.0e5", "1.2", "1.0", "0", "0", "2.0e4", "1"});
+  // OPT blank: CP23 AP23 apply (OPT 1 would set them to zero: tests/test_deck_airbag_porosity.cpp).
+  const std::string wn4 = cols({"1.0e5", "1.2", "1.0", "0", "0", "2.0e4", ""});
   {  // the four cards only
     const Model m = read_text(d, base() + "*AIRBAG_WANG_NEFSKE\n" + cols({"10"}) + wn2 + wn3 + wn4 + "*END\n");
     const Airbag& ab = m.airbags.bags.at(0);
@@ -97,6 +98,7 @@ TEST(DeckAirbag, WangNefskeWithOptionalCardsPopAndJetting) {
     EXPECT_EQ(ab.leak_area, 1.0e-4);
     EXPECT_EQ(ab.gc, 1.0);
     EXPECT_EQ(ab.ppop, 2.0e4);
+    EXPECT_EQ(ab.opt, 0);
     EXPECT_FALSE(ab.pop_time);
     EXPECT_EQ(ab.mdot_curve, 0);
     EXPECT_EQ(ab.t_curve, -1);
