@@ -77,8 +77,12 @@ int check(const CheckArgs& args) {
     }
     for (std::size_t a = 0; a < sim.airbags().size(); ++a) {  // docs/theory/airbags.md
       const Airbag& ab = sim.airbags().definition(a);
-      fmt::print("airbag {}: {}, {} segments{}, initial volume {:.6g}\n", ab.id, ab.keyword, ab.segments.size(),
-                 ab.flipped ? " (normals reversed)" : "", sim.airbags().state(a).volume);
+      fmt::print("airbag {}: {}, {} segments{}, initial volume {:.6g}{}{}\n", ab.id, ab.keyword, ab.segments.size(),
+                 ab.flipped ? " (normals reversed)" : "", sim.airbags().state(a).volume,
+                 ab.porous.empty() ? std::string()
+                                   : fmt::format(", porous fabric area {:.6g} ({} *MAT_FABRIC)",
+                                                 sim.airbags().state(a).porous_area, ab.porous.size()),
+                 ab.variable_heats ? ", heats from A B MW GASC (CV = 0)" : "");
     }
     fmt::print("\nparts:\n");
     std::map<int, std::map<std::string, long>> per_part;

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "solver/airbags.hpp"
+#include "solver/simulation.hpp"
 #include "solver_test_models.hpp"
+#include "test_deck_util.hpp"
 
 namespace hbm {
 namespace {
@@ -68,8 +70,8 @@ double equilibrium_pressure(double mdot, double cA, double t_in, double r, doubl
 // steady state of the discrete update is the steady state of the continuous
 // equations, so what is left after 1 s is the decaying transient (~2e-4). The
 // porous bag and a bag with an equivalent vent C A = sum FLC FAC A_part run the
-// same law on the same area, so they agree to round-off (1e-9: the products are
-// formed in another order over 1e5 steps).
+// same law on the same area, so they agree to round-off (1e-12: the products are
+// formed in another order; measured ~1e-14 after 1e5 steps).
 TEST(AirbagPorosity, PorousBagReachesTheOrificeEquilibriumOfAnEquivalentVent) {
   const double L = 0.4, t_in = 600.0, dt = 1e-5;
   // Group 0 (2 faces, 0.32 m^2) FLC FAC = 2e-3, group 1 (4 faces, 0.64 m^2) 2.25e-3: 2.08e-3 m^2.
@@ -96,13 +98,14 @@ TEST(AirbagPorosity, PorousBagReachesTheOrificeEquilibriumOfAnEquivalentVent) {
     const AirbagState& sp = bp.state(0);
     const AirbagState& sv = bv.state(0);
     const double p_eq = equilibrium_pressure(mdot, ca, t_in, kR, kGamma);
-    std::printf("porous bag mdot %.2g: p %.8g, equivalent vent p %.8g, p_eq %.8g (p/p_eq - 1 = %.3g), "
-                "leak/mdot %.6g, mass residual %.3g\n",
-                mdot, sp.pressure, sv.pressure, p_eq, sp.pressure / p_eq - 1.0, sp.fabric_leak / mdot, worst_mass);
+    std::printf("porous bag mdot %.2g: p %.8g, equivalent vent p %.8g (ratio - 1 = %.3g), p_eq %.8g (p/p_eq - 1 = "
+                "%.3g), leak/mdot %.6g, mass residual %.3g\n",
+                mdot, sp.pressure, sv.pressure, sp.pressure / sv.pressure - 1.0, p_eq, sp.pressure / p_eq - 1.0,
+                sp.fabric_leak / mdot, worst_mass);
     EXPECT_NEAR(sp.pressure / p_eq, 1.0, 0.03);
     EXPECT_NEAR(sp.temperature / t_in, 1.0, 0.03);
     EXPECT_NEAR(sp.fabric_leak / mdot, 1.0, 0.03);
-    EXPECT_NEAR(sp.pressure / sv.pressure, 1.0, 1e-9);
+    EXPECT_NEAR(sp.pressure / sv.pressure, 1.0, 1e-12);
     EXPECT_EQ(sv.fabric_leak, 0.0);
     EXPECT_NEAR(sp.mass_leaked, sp.mass_out, 1e-12 * sp.mass_out);  // the porosity is the only outflow
     EXPECT_LT(worst_mass, 1e-6);  // issue tolerance; round-off ~1e-15 (the update books the same terms)
@@ -227,6 +230,55 @@ TEST(AirbagVariableHeats, PorousInflationReachesTheEquilibriumAtGammaOfTin) {
               st.temperature);
   EXPECT_NEAR(st.pressure / p_eq, 1.0, 0.03);
   EXPECT_NEAR(st.temperature / t_in, 1.0, 0.03);
+}
+
+// Through the reader and the solver: a cube of *MAT_FABRIC membranes (ELFORM 9,
+// part set, FLC 0.01 FAC 0.02) in a Wang-Nefske bag with OPT 1 and no vent,
+// inflated for 4 ms (mm, ms, kg, GPa). The porosity is the only outflow; the
+// porous area is the whole (stretched) surface; mass is conserved (issue tolerance
+// 1e-6); the booked external work equals the gas gauge work and the energy ratio
+// closes (1 %, the membrane-cube test's bounds and reasons, test_solver_airbag_deck.cpp).
+TEST(AirbagPorosity, FabricBagThroughTheSolver) {
+  using test::cols;
+  const double c[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  std::string s = "*KEYWORD\n*CONTROL_TERMINATION\n" + cols({"10.0"}) + "*NODE\n";
+  for (int i = 0; i < 8; ++i) s += test::node_line(i + 1, 100 * c[i][0], 100 * c[i][1], 100 * c[i][2]);
+  const char* const faces[6][4] = {{"1", "4", "3", "2"}, {"5", "6", "7", "8"}, {"1", "2", "6", "5"},
+                                   {"2", "3", "7", "6"}, {"3", "4", "8", "7"}, {"4", "1", "5", "8"}};
+  s += "*ELEMENT_SHELL\n";
+  for (int f = 0; f < 6; ++f)
+    s += cols({std::to_string(f + 1), "1", faces[f][0], faces[f][1], faces[f][2], faces[f][3]}, 8);
+  s += "*PART\nfabric\n" + cols({"1", "1", "1"}) + "*SECTION_SHELL\n" + cols({"1", "9"}) +
+       cols({"0.3", "0.3", "0.3", "0.3"}) + "*MAT_FABRIC\n" + cols({"1", "1.0e-6", "0.2", "0.2", "", "0.3"}) +
+       cols({"0.08"}) + cols({"0.0", "0.01", "0.02"}) + "*SET_PART_LIST\n" + cols({"5"}) + cols({"1"}) +
+       "*DEFINE_CURVE\n" + cols({"3"}) + cols({"0.0", "1.0e-4"}, 20) + cols({"4.0", "1.0e-4"}, 20) +
+       cols({"4.001", "0.0"}, 20) + cols({"100.0", "0.0"}, 20) + "*AIRBAG_WANG_NEFSKE\n" + cols({"5", "1"}) +
+       cols({"718.0", "1005.0", "600.0", "0", "3"}) + cols({"0.0"}) +
+       cols({"1.0e-4", "1.2e-9", "1.0", "", "", "", "1"}) + "*END\n";
+  test::TempDir d;
+  const Model m = test::read_text(d, s);
+  ASSERT_EQ(m.airbags.bags.size(), 1u);
+  ASSERT_EQ(m.airbags.bags[0].porous.size(), 1u);
+  Simulation sim(m);
+  const double v0 = sim.airbags().state(0).volume, pe = 1.0e-4, m0 = sim.airbags().state(0).gas_mass;
+  EXPECT_NEAR(sim.airbags().state(0).porous_area, 6.0e4, 1e-9);
+  while (!sim.finished()) sim.step();
+  sim.update_kinetic_energy();
+  const AirbagState& st = sim.airbags().state(0);
+  const Energies& e = sim.energies();
+  const double gauge_work = st.gas_work - pe * (st.volume - v0);
+  const double residual = std::abs(st.gas_mass - (m0 + st.mass_in - st.mass_out)) / st.gas_mass;
+  std::printf("fabric bag through the solver: V/V0 %.5g, p %.6g, leaked %.4g of %.4g in, porous area %.6g of %.6g, "
+              "work ratio %.6f, energy ratio %.6f, mass residual %.3g\n",
+              st.volume / v0, st.pressure, st.mass_leaked, st.mass_in, st.porous_area, st.area,
+              e.external_work / gauge_work, e.ratio(), residual);
+  EXPECT_GT(st.mass_leaked, 0.05 * st.mass_in);
+  EXPECT_NEAR(st.mass_leaked, st.mass_out, 1e-12 * st.mass_out);  // the only outflow
+  EXPECT_NEAR(st.porous_area, st.area, 1e-12 * st.area);          // every face is porous fabric
+  EXPECT_GT(st.area, 6.0e4);                                      // and it grew
+  EXPECT_LT(residual, 1e-6);
+  EXPECT_NEAR(e.external_work / gauge_work, 1.0, 0.01);
+  EXPECT_NEAR(e.ratio(), 1.0, 0.01);
 }
 
 }  // namespace
