@@ -183,9 +183,18 @@ void resolve_airbags(Resolver& r) {
         }
     }
     if (ab.segments.empty()) {
+      bool solids = false;  // SIDTYP 1 takes the parts' shells; solids' outer faces are not used
+      if (ab.sidtyp == 1) {
+        const std::vector<int>& parts = r.m.part_sets[static_cast<std::size_t>(ab.set_index)].parts;
+        for (std::size_t e = 0; e < r.m.solids.size() && !solids; ++e)
+          solids = std::find(parts.begin(), parts.end(), r.m.solids.part_index[e]) != parts.end();
+      }
       r.error(ab.loc, ab.keyword, "sid",
-              fmt::format("{} {} holds no segments (the bag surface)", ab.sidtyp == 0 ? "segment set" : "part set",
-                          ab.sid));
+              fmt::format("{} {} holds no segments (the bag surface){}", ab.sidtyp == 0 ? "segment set" : "part set",
+                          ab.sid,
+                          solids ? ": its parts are solids, and hbm builds a part-set bag from shells only (the "
+                                   "solids' outer faces are not supported as a bag surface)"
+                                 : ""));
       continue;
     }
     if (const std::string p = surface_problem(r.m, ab.segments); !p.empty()) {

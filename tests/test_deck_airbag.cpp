@@ -157,7 +157,7 @@ TEST(DeckAirbag, PartSetSurface) {
   // Part 1 of the cube deck is a solid: its part set holds no shells.
   const std::string solid = "*KEYWORD\n" + test::cube_deck_body() + "*SET_PART_LIST\n" + cols({"5"}) + cols({"1"}) + curve;
   auto errors = errors_of(d, solid + bag + "*END\n");
-  EXPECT_TRUE(has_error(errors, lines(solid) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 holds no segments"))
+  EXPECT_TRUE(has_error(errors, lines(solid) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 holds no segments (the bag surface): its parts are solids"))
       << test::dump(errors);
   errors = errors_of(d, base() + bag + "*END\n");
   EXPECT_TRUE(has_error(errors, lines(base()) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 is not defined"))
