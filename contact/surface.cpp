@@ -8,43 +8,16 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "solver/solid_faces.hpp"
+
 namespace hbm {
 
 namespace {
 
-// Faces of a hexahedron in LS-DYNA node order, outward (right-hand rule).
-constexpr int kHexFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
-// The LS-DYNA tetrahedron n1 n2 n3 n4 n4 n4 n4 n4 as the degenerate hex
-// n1 n2 n3 n3 n4 n4 n4 n4, whose hex faces are the four tet faces.
-std::array<int, 8> canonical_solid(const std::array<int, 8>& n) {
-  if (n[3] == n[4] && n[4] == n[5] && n[5] == n[6] && n[6] == n[7] && n[2] != n[3])
-    return {n[0], n[1], n[2], n[2], n[3], n[3], n[3], n[3]};
-  return n;
-}
-
-// Drops repeated nodes in cyclic order; returns the count of distinct ones.
-int collapse(std::array<int, 4>& f) {
-  std::array<int, 4> out{};
-  int k = 0;
-  for (int i = 0; i < 4; ++i) {
-    const int a = f[i];
-    if (k > 0 && out[k - 1] == a) continue;
-    if (i == 3 && k > 0 && out[0] == a) continue;
-    out[k++] = a;
-  }
-  if (k == 3) out[3] = out[2];
-  f = out;
-  return k;
-}
-
-using FaceKey = std::array<int, 4>;
-FaceKey face_key(const std::array<int, 4>& f, int count) {
-  FaceKey k = f;
-  if (count == 3) k[3] = -1;
-  std::sort(k.begin(), k.end());
-  return k;
-}
+// Solid faces: solver/solid_faces.hpp (shared with the airbag surfaces).
+using solid_faces::collapse;
+using solid_faces::face_key;
+using solid_faces::FaceKey;
 
 void sub(const double* a, const double* b, double* r) {
   for (int k = 0; k < 3; ++k) r[k] = a[k] - b[k];
@@ -63,22 +36,6 @@ void area_vector(const std::array<int, 4>& n, const double* x, double* a) {
   sub(&x[3 * n[3]], &x[3 * n[1]], d2);
   cross(d1, d2, a);
   for (int k = 0; k < 3; ++k) a[k] *= 0.5;
-}
-
-// Outward orientation of a face of element nodes `en` (count distinct nodes).
-void orient_outward(std::array<int, 4>& f, const std::array<int, 8>& en, const double* x) {
-  double c_e[3] = {0, 0, 0}, c_f[3] = {0, 0, 0}, a[3];
-  for (int i = 0; i < 8; ++i)
-    for (int k = 0; k < 3; ++k) c_e[k] += x[3 * en[i] + k] / 8.0;
-  for (int i = 0; i < 4; ++i)
-    for (int k = 0; k < 3; ++k) c_f[k] += x[3 * f[i] + k] / 4.0;
-  area_vector(f, x, a);
-  double d[3];
-  sub(c_f, c_e, d);
-  if (dot(a, d) < 0.0) {  // reverse the cycle, keeping n4 = n3 for triangles
-    if (f[3] == f[2]) f = {f[0], f[2], f[1], f[1]};  // triangle a b c -> a c b (n4 = n3)
-    else f = {f[0], f[3], f[2], f[1]};
-  }
 }
 
 std::vector<int> part_solids(const Model& m, const std::vector<int>& parts_sorted) {
@@ -108,36 +65,8 @@ RawSegment shell_segment(const Model& m, int e) {
 }  // namespace
 
 std::vector<RawSegment> outer_solid_faces(const Model& m, const std::vector<int>& solids) {
-  struct Face {
-    FaceKey key;
-    RawSegment seg;
-  };
-  std::vector<Face> faces;
-  faces.reserve(6 * solids.size());
-  for (const int e : solids) {
-    const std::array<int, 8> en = canonical_solid(m.solids.nodes[e]);
-    for (const auto& hf : kHexFaces) {
-      std::array<int, 4> f{en[hf[0]], en[hf[1]], en[hf[2]], en[hf[3]]};
-      const int count = collapse(f);
-      if (count < 3) continue;
-      orient_outward(f, en, m.coordinates.data());
-      faces.push_back({face_key(f, count), {f, e, -1}});
-    }
-  }
-  // Faces used by exactly one element: sort by key (stable: element order kept).
-  std::vector<std::size_t> order(faces.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return faces[a].key < faces[b].key; });
-  std::vector<std::uint8_t> outer(faces.size(), 0);
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && faces[order[j]].key == faces[order[i]].key) ++j;
-    if (j == i + 1) outer[order[i]] = 1;
-    i = j;
-  }
   std::vector<RawSegment> out;
-  for (std::size_t i = 0; i < faces.size(); ++i)
-    if (outer[i]) out.push_back(faces[i].seg);
+  for (const auto& [n, e] : solid_faces::outer_faces(m, solids)) out.push_back({n, e, -1});
   return out;
 }
 

@@ -1,7 +1,7 @@
 // Resolution of the control-volume airbags (docs/theory/airbags.md): ids, the
-// curves, the surface (segment set, or the shells of a part set) checked to be
-// closed and consistently oriented, and turned outward when its volume comes
-// out negative.
+// curves, the surface (segment set, or the shells and the solids' outer faces of
+// a part set) checked to be closed and consistently oriented, and turned outward
+// when its volume comes out negative.
 
 #include <fmt/format.h>
 
@@ -12,6 +12,7 @@
 
 #include "decks/resolve.hpp"
 #include "solver/segment_geometry.hpp"
+#include "solver/solid_faces.hpp"
 
 namespace hbm::deck {
 namespace {
@@ -127,6 +128,29 @@ void resolve_porosity(Resolver& r, Airbag& ab, int kw, const std::vector<int>& s
   if (ab.porous.empty()) ab.segment_porous.clear();
 }
 
+/// The number of edge-connected pieces of a surface (union-find over shared edges).
+int surface_components(const std::vector<std::array<int, 4>>& segs) {
+  std::vector<int> up(segs.size());
+  for (std::size_t i = 0; i < up.size(); ++i) up[i] = static_cast<int>(i);
+  const auto parent = [&](int i) -> int& { return up[static_cast<std::size_t>(i)]; };
+  const auto root = [&](int i) {
+    while (parent(i) != i) i = parent(i) = parent(parent(i));  // path halving
+    return i;
+  };
+  std::map<std::pair<int, int>, int> first;  // edge -> a segment on it
+  for (std::size_t s = 0; s < segs.size(); ++s) {
+    const int n = corners(segs[s]);
+    for (int k = 0; k < n; ++k) {
+      const int a = segs[s][static_cast<std::size_t>(k)], b = segs[s][static_cast<std::size_t>((k + 1) % n)];
+      const auto [it, fresh] = first.emplace(std::make_pair(std::min(a, b), std::max(a, b)), static_cast<int>(s));
+      if (!fresh) parent(root(static_cast<int>(s))) = root(it->second);
+    }
+  }
+  int count = 0;
+  for (std::size_t i = 0; i < up.size(); ++i) count += root(static_cast<int>(i)) == static_cast<int>(i);
+  return count;
+}
+
 }  // namespace
 
 void resolve_airbags(Resolver& r) {
@@ -181,20 +205,30 @@ void resolve_airbags(Resolver& r) {
           ab.segments.push_back(r.m.shells.nodes[e]);
           segment_part.push_back(r.m.shells.part_index[e]);
         }
+      // Solid parts: the outer faces of their elements (faces used by one solid of the set), outward.
+      std::vector<int> solids;
+      for (std::size_t e = 0; e < r.m.solids.size(); ++e)
+        if (std::find(parts.begin(), parts.end(), r.m.solids.part_index[e]) != parts.end())
+          solids.push_back(static_cast<int>(e));
+      if (!solids.empty()) {
+        for (const auto& [n, e] : solid_faces::outer_faces(r.m, solids)) {
+          ab.segments.push_back(n);
+          segment_part.push_back(r.m.solids.part_index[static_cast<std::size_t>(e)]);
+        }
+        if (const int k = surface_components(ab.segments); k > 1) {
+          r.error(ab.loc, ab.keyword, "sid",
+                  fmt::format("airbag {}: the outer faces of part set {} form {} separate closed surfaces (a bag "
+                              "wall meshed with solids has an outside and a cavity); hbm takes one closed surface: "
+                              "give the cavity as a *SET_SEGMENT (SIDTYP 0)",
+                              ab.id, ab.sid, k));
+          continue;
+        }
+      }
     }
     if (ab.segments.empty()) {
-      bool solids = false;  // SIDTYP 1 takes the parts' shells; solids' outer faces are not used
-      if (ab.sidtyp == 1) {
-        const std::vector<int>& parts = r.m.part_sets[static_cast<std::size_t>(ab.set_index)].parts;
-        for (std::size_t e = 0; e < r.m.solids.size() && !solids; ++e)
-          solids = std::find(parts.begin(), parts.end(), r.m.solids.part_index[e]) != parts.end();
-      }
       r.error(ab.loc, ab.keyword, "sid",
-              fmt::format("{} {} holds no segments (the bag surface){}", ab.sidtyp == 0 ? "segment set" : "part set",
-                          ab.sid,
-                          solids ? ": its parts are solids, and hbm builds a part-set bag from shells only (the "
-                                   "solids' outer faces are not supported as a bag surface)"
-                                 : ""));
+              fmt::format("{} {} holds no segments (the bag surface)", ab.sidtyp == 0 ? "segment set" : "part set",
+                          ab.sid));
       continue;
     }
     if (const std::string p = surface_problem(r.m, ab.segments); !p.empty()) {

@@ -154,10 +154,31 @@ TEST(DeckAirbag, PartSetSurface) {
   const std::string bag = "*AIRBAG_SIMPLE_AIRBAG_MODEL\n" + cols({"5", "1"}) +
                           cols({"718.0", "1005.0", "600.0", "3", "0.7", "0.002", "1.0e5", "1.2"});
   const std::string curve = "*DEFINE_CURVE\n" + cols({"3"}) + cols({"0.0", "0.0"}, 20) + cols({"1.0", "2.0"}, 20);
-  // Part 1 of the cube deck is a solid: its part set holds no shells.
+  // Part 1 of the cube deck is one hex: its six outer faces, outward, are the bag surface.
   const std::string solid = "*KEYWORD\n" + test::cube_deck_body() + "*SET_PART_LIST\n" + cols({"5"}) + cols({"1"}) + curve;
-  auto errors = errors_of(d, solid + bag + "*END\n");
-  EXPECT_TRUE(has_error(errors, lines(solid) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 holds no segments (the bag surface): its parts are solids"))
+  {
+    const Model m = read_text(d, solid + bag + "*END\n");
+    const Airbag& ab = m.airbags.bags.at(0);
+    EXPECT_EQ(ab.segments.size(), 6u);
+    EXPECT_FALSE(ab.flipped);  // outward from the solid already
+    EXPECT_NEAR(volume(m, ab), 1.0, 1e-15);
+  }
+  // Two hexes side by side (x in [0, 2]): their shared face is inside, 10 outer faces enclose 2.
+  const std::string two = "*KEYWORD\n" + test::cube_deck_body() + test::cube_nodes(9, 1.0) + "*ELEMENT_SOLID\n" +
+                          cols({"2", "1", "2", "10", "11", "3", "6", "14", "15", "7"}, 8) + "*SET_PART_LIST\n" +
+                          cols({"5"}) + cols({"1"}) + curve;
+  {
+    const Model m = read_text(d, two + bag + "*END\n");
+    const Airbag& ab = m.airbags.bags.at(0);
+    EXPECT_EQ(ab.segments.size(), 10u);
+    EXPECT_NEAR(volume(m, ab), 2.0, 1e-14);
+  }
+  // Two separate hexes: two closed surfaces, refused (a solid bag wall would have an outside and a cavity).
+  const std::string apart = "*KEYWORD\n" + test::cube_deck_body() + test::cube_nodes(9, 3.0) + "*ELEMENT_SOLID\n" +
+                            cols({"2", "1", "9", "10", "11", "12", "13", "14", "15", "16"}, 8) + "*SET_PART_LIST\n" +
+                            cols({"5"}) + cols({"1"}) + curve;
+  auto errors = errors_of(d, apart + bag + "*END\n");
+  EXPECT_TRUE(has_error(errors, lines(apart) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "2 separate closed surfaces"))
       << test::dump(errors);
   errors = errors_of(d, base() + bag + "*END\n");
   EXPECT_TRUE(has_error(errors, lines(base()) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 is not defined"))

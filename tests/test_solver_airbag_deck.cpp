@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "h5_read.hpp"
 #include "solver/simulation.hpp"
@@ -90,6 +93,61 @@ TEST(AirbagSolver, AbstatInHistory) {
   EXPECT_GT(out[last], 0.0);
   EXPECT_NEAR(rho[last], mass[last] / v[last], 1e-12 * rho[last]);
   EXPECT_NEAR(p[last], rho[last] * (1005.0 - 718.0) * temp[last], 1e-9 * p[last]);  // ideal gas
+}
+
+}  // namespace
+}  // namespace hbm
+
+namespace hbm {
+namespace {
+
+// A bag whose surface is the outer faces of solids (SIDTYP 1, a part set of a
+// 2 x 2 x 2 block of ELFORM 2 hexes, 100 mm, *MAT_ELASTIC): the gas fills the
+// block's region and pushes on its 24 outer faces. Through the solver the volume
+// at t = 0 is the block's, and the work booked for the loads equals the gas's
+// gauge work (1 %, the membrane-cube test's bound and reason), the energy ratio 1 %.
+TEST(AirbagSolver, SolidOuterFacesBag) {
+  using test::cols;
+  std::string s = "*KEYWORD\n*CONTROL_TERMINATION\n" + cols({"10.0"}) + "*NODE\n";
+  const auto id = [](int i, int j, int k) { return 1 + i + 3 * j + 9 * k; };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) s += test::node_line(id(i, j, k), 50.0 * i, 50.0 * j, 50.0 * k);
+  s += "*ELEMENT_SOLID\n";
+  int e = 0;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) {
+        std::vector<std::string> row = {std::to_string(++e), "1"};
+        for (const auto& c : {std::array<int, 3>{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1},
+                              {1, 1, 1}, {0, 1, 1}})
+          row.push_back(std::to_string(id(i + c[0], j + c[1], k + c[2])));
+        for (const std::string& v : row) s += std::string(8 - v.size(), ' ') + v;  // I8 columns
+        s += "\n";
+      }
+  s += "*PART\nblock\n" + cols({"1", "1", "1"}) + "*SECTION_SOLID\n" + cols({"1", "2"}) + "*MAT_ELASTIC\n" +
+       cols({"1", "1.0e-6", "0.1", "0.3"}) + "*SET_PART_LIST\n" + cols({"5"}) + cols({"1"}) + "*DEFINE_CURVE\n" +
+       cols({"3"}) + cols({"0.0", "1.0e-4"}, 20) + cols({"4.0", "1.0e-4"}, 20) + cols({"4.001", "0.0"}, 20) +
+       cols({"100.0", "0.0"}, 20) + "*AIRBAG_SIMPLE_AIRBAG_MODEL\n" + cols({"5", "1"}) +
+       cols({"718.0", "1005.0", "600.0", "3", "0.7", "20.0", "1.0e-4", "1.2e-9"}) + "*END\n";
+  test::TempDir d;
+  const Model m = test::read_text(d, s);
+  ASSERT_EQ(m.airbags.bags.size(), 1u);
+  EXPECT_EQ(m.airbags.bags[0].segments.size(), 24u);
+  Simulation sim(m);
+  const double v0 = sim.airbags().state(0).volume, pe = 1.0e-4;
+  EXPECT_NEAR(v0, 1.0e6, 1e-6);
+  while (!sim.finished()) sim.step();
+  sim.update_kinetic_energy();
+  const AirbagState& st = sim.airbags().state(0);
+  const Energies& en = sim.energies();
+  const double gauge_work = st.gas_work - pe * (st.volume - v0);
+  std::printf("solid-faces bag: V/V0 %.6g, p %.6g, gauge work %.6g, external work %.6g, IE %.4g, ratio %.6f\n",
+              st.volume / v0, st.pressure, gauge_work, en.external_work, en.internal, en.ratio());
+  EXPECT_GT(st.volume, v0);
+  EXPECT_GT(st.pressure, pe);
+  EXPECT_NEAR(en.external_work / gauge_work, 1.0, 0.01);
+  EXPECT_NEAR(en.ratio(), 1.0, 0.01);
 }
 
 }  // namespace
