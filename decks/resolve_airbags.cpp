@@ -211,7 +211,15 @@ void resolve_airbags(Resolver& r) {
         if (std::find(parts.begin(), parts.end(), r.m.solids.part_index[e]) != parts.end())
           solids.push_back(static_cast<int>(e));
       if (!solids.empty()) {
+        // A shell of the set lying on a solid's outer face (a skin) is that face once.
+        // It takes the face's outward node order.
+        std::map<std::array<int, 4>, std::size_t> skin;
+        for (std::size_t k = 0; k < ab.segments.size(); ++k) skin.emplace(sorted_nodes(ab.segments[k]), k);
         for (const auto& [n, e] : solid_faces::outer_faces(r.m, solids)) {
+          if (const auto it = skin.find(sorted_nodes(n)); it != skin.end()) {
+            ab.segments[it->second] = n;
+            continue;
+          }
           ab.segments.push_back(n);
           segment_part.push_back(r.m.solids.part_index[static_cast<std::size_t>(e)]);
         }

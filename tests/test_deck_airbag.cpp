@@ -163,6 +163,17 @@ TEST(DeckAirbag, PartSetSurface) {
     EXPECT_FALSE(ab.flipped);  // outward from the solid already
     EXPECT_NEAR(volume(m, ab), 1.0, 1e-15);
   }
+  // A skin: a shell of part 2 (in the set) on the face x = 1, given inward; it is that face once, outward.
+  const std::string skin = "*KEYWORD\n" + test::cube_deck_body() + "*ELEMENT_SHELL\n" +
+                           cols({"1", "2", "2", "6", "7", "3"}, 8) + "*PART\nskin\n" + cols({"2", "2", "1"}) +
+                           "*SECTION_SHELL\n" + cols({"2", "2"}) + cols({"0.1", "0.1", "0.1", "0.1"}) +
+                           "*SET_PART_LIST\n" + cols({"5"}) + cols({"1", "2"}) + curve;
+  {
+    const Model m = read_text(d, skin + bag + "*END\n");
+    const Airbag& ab = m.airbags.bags.at(0);
+    EXPECT_EQ(ab.segments.size(), 6u);
+    EXPECT_NEAR(volume(m, ab), 1.0, 1e-15);
+  }
   // Two hexes side by side (x in [0, 2]): their shared face is inside, 10 outer faces enclose 2.
   const std::string two = "*KEYWORD\n" + test::cube_deck_body() + test::cube_nodes(9, 1.0) + "*ELEMENT_SOLID\n" +
                           cols({"2", "1", "2", "10", "11", "3", "6", "14", "15", "7"}, 8) + "*SET_PART_LIST\n" +
