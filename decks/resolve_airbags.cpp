@@ -188,10 +188,12 @@ void resolve_airbags(Resolver& r) {
       if (ab.kind == Airbag::Kind::wang_nefske) {  // a segment on a shell takes its part (for the porosity)
         std::map<std::array<int, 4>, int> part_of;
         for (std::size_t e = 0; e < r.m.shells.size(); ++e)
-          if (leaky_fabric(r.m, r.m.shells.part_index[e])) part_of[sorted_nodes(r.m.shells.nodes[e])] = r.m.shells.part_index[e];
+          if (leaky_fabric(r.m, r.m.shells.part_index[e]))
+            part_of[sorted_nodes(r.m.shells.nodes[e])] = r.m.shells.part_index[e];
         if (!part_of.empty())
           for (std::size_t s = 0; s < ab.segments.size(); ++s)
-            if (const auto it = part_of.find(sorted_nodes(ab.segments[s])); it != part_of.end()) segment_part[s] = it->second;
+            if (const auto it = part_of.find(sorted_nodes(ab.segments[s])); it != part_of.end())
+              segment_part[s] = it->second;
       }
     } else {
       ab.set_index = r.part_sets.find(ab.sid);

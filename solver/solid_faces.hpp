@@ -69,8 +69,10 @@ inline void orient_outward(std::array<int, 4>& f, const std::array<int, 8>& en, 
   a[1] = d1[2] * d2[0] - d1[0] * d2[2];
   a[2] = d1[0] * d2[1] - d1[1] * d2[0];
   if (a[0] * d[0] + a[1] * d[1] + a[2] * d[2] < 0.0) {  // reverse the cycle, keeping n4 = n3 for triangles
-    if (f[3] == f[2]) f = {f[0], f[2], f[1], f[1]};
-    else f = {f[0], f[3], f[2], f[1]};
+    if (f[3] == f[2])
+      f = {f[0], f[2], f[1], f[1]};
+    else
+      f = {f[0], f[3], f[2], f[1]};
   }
 }
 
@@ -97,7 +99,8 @@ inline std::vector<std::pair<std::array<int, 4>, int>> outer_faces(const Model& 
   // Faces used by exactly one element: sort by key (stable: element order kept).
   std::vector<std::size_t> order(faces.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return faces[a].key < faces[b].key; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return faces[a].key < faces[b].key; });
   std::vector<std::uint8_t> outer(faces.size(), 0);
   for (std::size_t i = 0; i < order.size();) {
     std::size_t j = i + 1;

@@ -85,16 +85,16 @@ TEST(DeckAirbagPorosity, OptOneTakesFlcFacPerMaterial) {
     EXPECT_TRUE(warned(m, "FLC/FAC of *MAT_FABRIC 1 not used"));
   }
   {  // OPT 1 sets CP23 and AP23 to zero (with a warning)
-    const Model m = read_text(d, deck + wn("5", "1", "1", cols({"0.7", "0", "0.002", "0", "1.0", "0", "1.0e-4"})) +
-                                     "*END\n");
+    const Model m =
+        read_text(d, deck + wn("5", "1", "1", cols({"0.7", "0", "0.002", "0", "1.0", "0", "1.0e-4"})) + "*END\n");
     const Airbag& ab = m.airbags.bags.at(0);
     EXPECT_EQ(ab.leak_coef, 0.0);
     EXPECT_EQ(ab.leak_area, 0.0);
     EXPECT_TRUE(warned(m, "CP23 and AP23 are set to zero"));
   }
   {  // FAC 0: that fabric does not leak
-    const Model m = read_text(d, shells(fabric("1", "0.5", "", ""), fabric("2", "0.5", "1e-3", "")) +
-                                     wn("5", "1", "1") + "*END\n");
+    const Model m =
+        read_text(d, shells(fabric("1", "0.5", "", ""), fabric("2", "0.5", "1e-3", "")) + wn("5", "1", "1") + "*END\n");
     const Airbag& ab = m.airbags.bags.at(0);
     ASSERT_EQ(ab.porous.size(), 1u);
     EXPECT_EQ(ab.segment_porous, (std::vector<int>{-1, -1, 0, 0, 0, 0}));
@@ -166,8 +166,8 @@ TEST(DeckAirbagVariableHeats, FieldsAndRefusals) {
   errors = errors_of(d, deck + w + "*END\n");
   EXPECT_TRUE(has_error(errors, c2, "*AIRBAG_WANG_NEFSKE", "cv", "CV = 0 needs cards 5 and 6")) << test::dump(errors);
   errors = errors_of(d, deck + "*AIRBAG_WANG_NEFSKE\n" + cols({"5", "1"}) +
-                            cols({"718.0", "1005.0", "600.0", "0", "3", "0.01"}) + kWn3 + cols({"1.0e5", "1.2", "1.0"}) +
-                            "*END\n");
+                            cols({"718.0", "1005.0", "600.0", "0", "3", "0.01"}) + kWn3 +
+                            cols({"1.0e5", "1.2", "1.0"}) + "*END\n");
   EXPECT_TRUE(has_error(errors, c2, "*AIRBAG_WANG_NEFSKE", "tvol", "tank pressure")) << test::dump(errors);
 }
 

@@ -20,7 +20,7 @@ namespace hbm {
 namespace {
 
 constexpr double kCv = 718.0, kCp = 1005.0, kR = kCp - kCv, kGamma = kCp / kCv;  // air
-constexpr double kPe = 1.0e5, kRo = 1.2;                                           // ambient
+constexpr double kPe = 1.0e5, kRo = 1.2;                                         // ambient
 
 // A Wang-Nefske cube of side L (outward quads: bottom, top, y = 0, x = L, y = L, x = 0)
 // fed `mdot` of gas at t_in, without vents. Faces 0-1 (normal z) are porous group 0,
@@ -98,10 +98,11 @@ TEST(AirbagPorosity, PorousBagReachesTheOrificeEquilibriumOfAnEquivalentVent) {
     const AirbagState& sp = bp.state(0);
     const AirbagState& sv = bv.state(0);
     const double p_eq = equilibrium_pressure(mdot, ca, t_in, kR, kGamma);
-    std::printf("porous bag mdot %.2g: p %.8g, equivalent vent p %.8g (ratio - 1 = %.3g), p_eq %.8g (p/p_eq - 1 = "
-                "%.3g), leak/mdot %.6g, mass residual %.3g\n",
-                mdot, sp.pressure, sv.pressure, sp.pressure / sv.pressure - 1.0, p_eq, sp.pressure / p_eq - 1.0,
-                sp.fabric_leak / mdot, worst_mass);
+    std::printf(
+        "porous bag mdot %.2g: p %.8g, equivalent vent p %.8g (ratio - 1 = %.3g), p_eq %.8g (p/p_eq - 1 = "
+        "%.3g), leak/mdot %.6g, mass residual %.3g\n",
+        mdot, sp.pressure, sv.pressure, sp.pressure / sv.pressure - 1.0, p_eq, sp.pressure / p_eq - 1.0,
+        sp.fabric_leak / mdot, worst_mass);
     EXPECT_NEAR(sp.pressure / p_eq, 1.0, 0.03);
     EXPECT_NEAR(sp.temperature / t_in, 1.0, 0.03);
     EXPECT_NEAR(sp.fabric_leak / mdot, 1.0, 0.03);
@@ -126,7 +127,9 @@ TEST(AirbagPorosity, LeakFollowsTheCurrentAreaAndTheCurves) {
   ab.porous[0].flc_curve = test::add_curve(m, {0.0, 0.06, 1.0}, {0.5, 1.0, 1.0});
   ab.porous[1].fac_curve = test::add_curve(m, {0.0, kPe, 3 * kPe, 1e9}, {1e-3, 1e-3, 4e-3, 4e-3});
   const auto flc_hand = [](double t) { return t >= 0.06 ? 1.0 : 0.5 + 0.5 * t / 0.06; };
-  const auto fac_hand = [](double p) { return p <= kPe ? 1e-3 : p >= 3 * kPe ? 4e-3 : 1e-3 + 3e-3 * (p - kPe) / (2 * kPe); };
+  const auto fac_hand = [](double p) {
+    return p <= kPe ? 1e-3 : p >= 3 * kPe ? 4e-3 : 1e-3 + 3e-3 * (p - kPe) / (2 * kPe);
+  };
   Airbags bags;
   std::vector<double> x = m.coordinates, f(x.size(), 0.0);
   bags.setup(m, x.data());
@@ -143,17 +146,20 @@ TEST(AirbagPorosity, LeakFollowsTheCurrentAreaAndTheCurves) {
     const double a0 = 2 * s_prev * L * L, a1 = 2 * s_prev * L * L + 2 * L * L;
     const double g = flux(before.pressure, before.density, kPe, kGamma);
     const double hand = (flc_hand((k - 1) * dt) * 2e-3 * a0 + 0.8 * fac_hand(before.pressure) * a1) * g;
-    if (hand > 0.0) worst_leak = std::max(worst_leak, std::abs(st.fabric_leak / hand - 1.0));
-    else EXPECT_EQ(st.fabric_leak, 0.0);
+    if (hand > 0.0)
+      worst_leak = std::max(worst_leak, std::abs(st.fabric_leak / hand - 1.0));
+    else
+      EXPECT_EQ(st.fabric_leak, 0.0);
     leak_max = std::max(leak_max, hand);
     worst_mass = std::max(worst_mass, std::abs(st.gas_mass - (m0 + st.mass_in - st.mass_out)) / st.gas_mass);
     EXPECT_NEAR(st.porous_area, 2 * s * L * L + 2 * s * L * L + 2 * L * L, 1e-14);
     s_prev = s;
   }
   const AirbagState& st = bags.state(0);
-  std::printf("breathing porous bag: worst |leak/hand - 1| %.3g (max leak %.4g kg/s), mass residual %.3g, "
-              "leaked %.6g of %.6g in\n",
-              worst_leak, leak_max, worst_mass, st.mass_leaked, st.mass_in);
+  std::printf(
+      "breathing porous bag: worst |leak/hand - 1| %.3g (max leak %.4g kg/s), mass residual %.3g, "
+      "leaked %.6g of %.6g in\n",
+      worst_leak, leak_max, worst_mass, st.mass_leaked, st.mass_in);
   EXPECT_LT(worst_leak, 1e-12);
   EXPECT_LT(worst_mass, 1e-6);
   EXPECT_GT(st.mass_leaked, 0.1 * st.mass_in);  // the leak took part
@@ -268,10 +274,11 @@ TEST(AirbagPorosity, FabricBagThroughTheSolver) {
   const Energies& e = sim.energies();
   const double gauge_work = st.gas_work - pe * (st.volume - v0);
   const double residual = std::abs(st.gas_mass - (m0 + st.mass_in - st.mass_out)) / st.gas_mass;
-  std::printf("fabric bag through the solver: V/V0 %.5g, p %.6g, leaked %.4g of %.4g in, porous area %.6g of %.6g, "
-              "work ratio %.6f, energy ratio %.6f, mass residual %.3g\n",
-              st.volume / v0, st.pressure, st.mass_leaked, st.mass_in, st.porous_area, st.area,
-              e.external_work / gauge_work, e.ratio(), residual);
+  std::printf(
+      "fabric bag through the solver: V/V0 %.5g, p %.6g, leaked %.4g of %.4g in, porous area %.6g of %.6g, "
+      "work ratio %.6f, energy ratio %.6f, mass residual %.3g\n",
+      st.volume / v0, st.pressure, st.mass_leaked, st.mass_in, st.porous_area, st.area, e.external_work / gauge_work,
+      e.ratio(), residual);
   EXPECT_GT(st.mass_leaked, 0.05 * st.mass_in);
   EXPECT_NEAR(st.mass_leaked, st.mass_out, 1e-12 * st.mass_out);  // the only outflow
   EXPECT_NEAR(st.porous_area, st.area, 1e-12 * st.area);          // every face is porous fabric
