@@ -86,7 +86,8 @@ TEST(DeckAirbag, WangNefskeWithOptionalCardsPopAndJetting) {
   TempDir d;
   const std::string wn2 = cols({"718.0", "1005.0", "600.0", "0", "3"});
   const std::string wn3 = cols({"0.7", "0", "0.002", "0", "1.0", "0", "1.0e-4"});
-  const std::string wn4 = cols({"1.0e5", "1.2", "1.0", "0", "0", "2.0e4", "1"});
+  // OPT blank: CP23 AP23 apply (OPT 1 would set them to zero: tests/test_deck_airbag_porosity.cpp).
+  const std::string wn4 = cols({"1.0e5", "1.2", "1.0", "0", "0", "2.0e4", ""});
   {  // the four cards only
     const Model m = read_text(d, base() + "*AIRBAG_WANG_NEFSKE\n" + cols({"10"}) + wn2 + wn3 + wn4 + "*END\n");
     const Airbag& ab = m.airbags.bags.at(0);
@@ -97,6 +98,7 @@ TEST(DeckAirbag, WangNefskeWithOptionalCardsPopAndJetting) {
     EXPECT_EQ(ab.leak_area, 1.0e-4);
     EXPECT_EQ(ab.gc, 1.0);
     EXPECT_EQ(ab.ppop, 2.0e4);
+    EXPECT_EQ(ab.opt, 0);
     EXPECT_FALSE(ab.pop_time);
     EXPECT_EQ(ab.mdot_curve, 0);
     EXPECT_EQ(ab.t_curve, -1);
@@ -152,10 +154,42 @@ TEST(DeckAirbag, PartSetSurface) {
   const std::string bag = "*AIRBAG_SIMPLE_AIRBAG_MODEL\n" + cols({"5", "1"}) +
                           cols({"718.0", "1005.0", "600.0", "3", "0.7", "0.002", "1.0e5", "1.2"});
   const std::string curve = "*DEFINE_CURVE\n" + cols({"3"}) + cols({"0.0", "0.0"}, 20) + cols({"1.0", "2.0"}, 20);
-  // Part 1 of the cube deck is a solid: its part set holds no shells.
+  // Part 1 of the cube deck is one hex: its six outer faces, outward, are the bag surface.
   const std::string solid = "*KEYWORD\n" + test::cube_deck_body() + "*SET_PART_LIST\n" + cols({"5"}) + cols({"1"}) + curve;
-  auto errors = errors_of(d, solid + bag + "*END\n");
-  EXPECT_TRUE(has_error(errors, lines(solid) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 holds no segments"))
+  {
+    const Model m = read_text(d, solid + bag + "*END\n");
+    const Airbag& ab = m.airbags.bags.at(0);
+    EXPECT_EQ(ab.segments.size(), 6u);
+    EXPECT_FALSE(ab.flipped);  // outward from the solid already
+    EXPECT_NEAR(volume(m, ab), 1.0, 1e-15);
+  }
+  // A skin: a shell of part 2 (in the set) on the face x = 1, given inward; it is that face once, outward.
+  const std::string skin = "*KEYWORD\n" + test::cube_deck_body() + "*ELEMENT_SHELL\n" +
+                           cols({"1", "2", "2", "6", "7", "3"}, 8) + "*PART\nskin\n" + cols({"2", "2", "1"}) +
+                           "*SECTION_SHELL\n" + cols({"2", "2"}) + cols({"0.1", "0.1", "0.1", "0.1"}) +
+                           "*SET_PART_LIST\n" + cols({"5"}) + cols({"1", "2"}) + curve;
+  {
+    const Model m = read_text(d, skin + bag + "*END\n");
+    const Airbag& ab = m.airbags.bags.at(0);
+    EXPECT_EQ(ab.segments.size(), 6u);
+    EXPECT_NEAR(volume(m, ab), 1.0, 1e-15);
+  }
+  // Two hexes side by side (x in [0, 2]): their shared face is inside, 10 outer faces enclose 2.
+  const std::string two = "*KEYWORD\n" + test::cube_deck_body() + test::cube_nodes(9, 1.0) + "*ELEMENT_SOLID\n" +
+                          cols({"2", "1", "2", "10", "11", "3", "6", "14", "15", "7"}, 8) + "*SET_PART_LIST\n" +
+                          cols({"5"}) + cols({"1"}) + curve;
+  {
+    const Model m = read_text(d, two + bag + "*END\n");
+    const Airbag& ab = m.airbags.bags.at(0);
+    EXPECT_EQ(ab.segments.size(), 10u);
+    EXPECT_NEAR(volume(m, ab), 2.0, 1e-14);
+  }
+  // Two separate hexes: two closed surfaces, refused (a solid bag wall would have an outside and a cavity).
+  const std::string apart = "*KEYWORD\n" + test::cube_deck_body() + test::cube_nodes(9, 3.0) + "*ELEMENT_SOLID\n" +
+                            cols({"2", "1", "9", "10", "11", "12", "13", "14", "15", "16"}, 8) + "*SET_PART_LIST\n" +
+                            cols({"5"}) + cols({"1"}) + curve;
+  auto errors = errors_of(d, apart + bag + "*END\n");
+  EXPECT_TRUE(has_error(errors, lines(apart) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "2 separate closed surfaces"))
       << test::dump(errors);
   errors = errors_of(d, base() + bag + "*END\n");
   EXPECT_TRUE(has_error(errors, lines(base()) + 2, "*AIRBAG_SIMPLE_AIRBAG_MODEL", "sid", "part set 5 is not defined"))
