@@ -229,8 +229,17 @@ std::vector<RawSignal> read_elout_signals(const fs::path& run_dir, const RunChan
   }
   const std::string point = spec.point.empty() ? std::string("max") : spec.point;
   int index = -1;  // -1 max, -2 min
+  const bool surfaces = quantity == "strain" && spec.kind == "shell";  // shell strain: inner, mid, outer surface
+  static constexpr std::string_view kSurfaces[] = {"inner", "mid", "outer"};
+  const auto surface = std::find(std::begin(kSurfaces), std::end(kSurfaces), point);
   if (point == "min") {
     index = -2;
+  } else if (surface != std::end(kSurfaces)) {
+    if (!surfaces)
+      throw std::invalid_argument(fmt::format("channel.point: '{}' names a shell strain surface; {} {} has points "
+                                              "(max, min or a point index from 0)",
+                                              point, spec.kind, quantity));
+    index = static_cast<int>(surface - std::begin(kSurfaces));
   } else if (point != "max") {
     char* end = nullptr;
     const long v = std::strtol(point.c_str(), &end, 10);
@@ -248,9 +257,13 @@ std::vector<RawSignal> read_elout_signals(const fs::path& run_dir, const RunChan
   const double tf = units.factor(Quantity::time);
   for (double& x : t) x *= tf;
   const std::size_t E = all_ids.size();
-  // Shell strain is one membrane value per element: (T, E, 6); the rest (T, E, P[, 6]).
-  const bool per_element = quantity == "strain" && spec.kind == "shell";
-  const std::size_t P = per_element || dims.size() < 3 ? 1 : static_cast<std::size_t>(dims[2]);
+  // Shell strain is per element and surface (inner, mid, outer): (T, E, 3, 6); the rest (T, E, P[, 6]).
+  const bool per_element = surfaces;
+  const std::size_t P = dims.size() < 3 ? 1 : static_cast<std::size_t>(dims[2]);
+  if (per_element && dims.size() != 4)
+    throw std::invalid_argument(fmt::format("run {}: /{}/strain has no surfaces (a history.h5 older than the inner, "
+                                            "mid and outer shell strains): rerun",
+                                            h.run(), group));
   const std::size_t w = scalar ? 1 : 6;
   const Quantity q = quantity == "stress" ? Quantity::pressure : Quantity::dimensionless;
   const double f = units.factor(q);
@@ -261,11 +274,11 @@ std::vector<RawSignal> read_elout_signals(const fs::path& run_dir, const RunChan
       throw std::invalid_argument(fmt::format("run {}: {} element {} is not in /{}/ids (there: {})", h.run(),
                                               spec.kind, id, group, id_list(all_ids)));
     const std::size_t e = static_cast<std::size_t>(it - all_ids.begin());
-    const std::size_t np = per_element ? 1 : static_cast<std::size_t>(points[e]);
-    if (index >= 0 && per_element && index != 0)
-      throw std::invalid_argument(
-          fmt::format("channel.point: shell strain is one (membrane) value per element; point {} does not exist", index));
-    if (index >= 0 && static_cast<std::size_t>(index) >= np)
+    const std::size_t np = per_element ? P : static_cast<std::size_t>(points[e]);
+    if (index >= 0 && per_element && index > 2)
+      throw std::invalid_argument(fmt::format(
+          "channel.point: shell strain has the surfaces inner, mid, outer (0 to 2); point {} does not exist", index));
+    if (index >= 0 && !per_element && static_cast<std::size_t>(index) >= np)
       throw std::invalid_argument(
           fmt::format("channel.point: {} element {} has {} points (0 to {})", spec.kind, id, np, np - 1));
     RawSignal r;

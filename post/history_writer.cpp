@@ -302,9 +302,9 @@ void HistoryWriter::add_elout(EloutKind kind, const std::vector<int>& element_id
   h5::ErrorSilencer quiet;
   if (!impl_->elout_group.valid()) impl_->elout_group = h5::create_group(impl_->file.get(), "elout", impl_->path);
   const bool solid = kind == EloutKind::solid;
-  // Solids: strain per point; shells: one membrane strain per element (docs/hdf5-schema.md).
+  // Solids: strain per point; shells: inner, mid, outer surface strain per element (docs/hdf5-schema.md).
   const std::array<SeriesField, 3> fields{{{"stress", {P, 6}},
-                                           {"strain", {solid ? P : hsize_t{6}, solid ? hsize_t{6} : hsize_t{0}}},
+                                           {"strain", {solid ? P : hsize_t{3}, 6}},
                                            {"plastic_strain", {P, 0}}}};
   s.create(impl_->elout_group.get(), solid ? "solid" : "shell", fields, element_ids, impl_->path, &points);
 }

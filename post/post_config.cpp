@@ -72,13 +72,15 @@ fs::path resolve(const fs::path& config, const std::string& p) {
   return f.is_absolute() || config.empty() ? f : config.parent_path() / f;
 }
 
-/// elout "point": "max", "min" or a point index (an integer from 0); stored as text.
+/// elout "point": "max", "min", a point index (an integer from 0) or a shell strain surface
+/// ("inner", "mid", "outer"); stored as text.
 std::string read_point(Obj& o) {
   if (!o.has("point")) return "max";
   const json& v = o.raw("point");
   if (v.is_number_integer() && v.get<int>() >= 0) return std::to_string(v.get<int>());
-  if (v.is_string() && (v == "max" || v == "min")) return v.get<std::string>();
-  o.fail(o.at("point"), "must be \"max\", \"min\" or a point index (integer from 0)");
+  if (v.is_string() && (v == "max" || v == "min" || v == "inner" || v == "mid" || v == "outer"))
+    return v.get<std::string>();
+  o.fail(o.at("point"), "must be \"max\", \"min\", a point index (integer from 0) or \"inner\", \"mid\", \"outer\"");
 }
 
 ChannelRef read_channel(const json& j, const std::string& key, const fs::path& file) {

@@ -129,8 +129,8 @@ struct SecforcSample {
 };
 
 /// One row of /elout/solid or /elout/shell for E elements of at most P points
-/// each (docs/hdf5-schema.md): stress E*P*6, strain E*P*6 (solids) or E*6
-/// (shells: the element-centre membrane strain), plastic_strain E*P; the
+/// each (docs/hdf5-schema.md): stress E*P*6, strain E*P*6 (solids) or E*3*6
+/// (shells: inner, mid, outer surface at the centre), plastic_strain E*P; the
 /// points past an element's own count are NaN.
 struct EloutSample {
   double time = 0;

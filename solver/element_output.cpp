@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "elements/shell_bt.hpp"
 #include "elements/shell_like_block.hpp"
@@ -104,7 +105,30 @@ bool shell_membrane_strain(const double* X0, const double* Y0, const double* Z0,
   return true;
 }
 
-ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim) {
+bool shell_surface_strains(const double* X0, const double* Y0, const double* Z0, const double* X, const double* Y,
+                           const double* Z, const Mat3 R[4], double t, double t0, double eps[18]) {
+  shell::Geometry g0, g;
+  double em[3];
+  if (!shell_membrane_strain(X0, Y0, Z0, X, Y, Z, em)) return false;
+  if (!shell::corotational_geometry(X0, Y0, Z0, g0) || !shell::corotational_geometry(X, Y, Z, g)) return false;
+  const Vec3 n0{g0.e3[0], g0.e3[1], g0.e3[2]};
+  double k[3] = {0, 0, 0};
+  for (int I = 0; I < 4; ++I) {  // fibre d_I = R_I n0 in the current frame
+    const Vec3 d = mul(R[I], n0);
+    const double dx = g.e1[0] * d[0] + g.e1[1] * d[1] + g.e1[2] * d[2];
+    const double dy = g.e2[0] * d[0] + g.e2[1] * d[1] + g.e2[2] * d[2];
+    k[0] += g.b1[I] * dx, k[1] += g.b2[I] * dy, k[2] += 0.5 * (g.b2[I] * dx + g.b1[I] * dy);
+  }
+  const double zz = t0 > 0 && t > 0 ? std::log(t / t0) : 0.0;
+  for (int s = 0; s < 3; ++s) {  // inner, mid, outer
+    const double z = 0.5 * t * (s - 1);
+    double* e = eps + 6 * s;
+    e[0] = em[0] + z * k[0], e[1] = em[1] + z * k[1], e[2] = zz, e[3] = em[2] + z * k[2], e[4] = 0.0, e[5] = 0.0;
+  }
+  return true;
+}
+
+ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim), t_last_(sim.time()), cycle_(sim.cycle()) {
   const Model& m = sim.model();
   // Solids: model index -> (block, local).
   if (!m.output.history_solids.empty()) {
@@ -151,7 +175,16 @@ ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim) {
       k.ids.push_back(m.shells.id[i]);
       k.points.push_back(sim.structural_blocks()[c.block]->points());
       k.chosen.push_back(c);
+      if (!sim.structural_blocks()[c.block]->rotational() || !sim.has_rotations()) continue;
+      const StructuralBlock& blk = *sim.structural_blocks()[c.block];
+      for (int a = 0; a < 4; ++a) {
+        const int node = blk.conn[4 * static_cast<std::size_t>(c.local) + a];
+        const auto it = std::find(rot_nodes_.begin(), rot_nodes_.end(), node);
+        k.chosen.back().rot[a] = static_cast<int>(it - rot_nodes_.begin());
+        if (it == rot_nodes_.end()) rot_nodes_.push_back(node);
+      }
     }
+    rot_.assign(rot_nodes_.size(), Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1});
   }
   for (Kind& k : kinds_) {
     k.P = k.points.empty() ? 0 : *std::max_element(k.points.begin(), k.points.end());
@@ -160,11 +193,24 @@ ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim) {
     k.plastic.assign(E * P, kNaN);
   }
   kinds_[0].strain.assign(kinds_[0].ids.size() * kinds_[0].P * 6, kNaN);
-  kinds_[1].strain.assign(kinds_[1].ids.size() * 6, kNaN);
+  kinds_[1].strain.assign(kinds_[1].ids.size() * 3 * 6, kNaN);
+}
+
+void ElementOutput::advance() {
+  const double dt = sim_.time() - t_last_;
+  t_last_ = sim_.time(), cycle_ = sim_.cycle();
+  if (rot_nodes_.empty()) return;
+  const std::vector<double>& w = sim_.angular_velocities();
+  for (std::size_t i = 0; i < rot_nodes_.size(); ++i) {  // R^{n+1} = exp(dt w^{n+1/2}) R^n, w in global axes
+    const std::size_t n = 3 * static_cast<std::size_t>(rot_nodes_[i]);
+    rot_[i] = matmul(rotation_of({dt * w[n], dt * w[n + 1], dt * w[n + 2]}), rot_[i]);
+  }
 }
 
 EloutSample ElementOutput::sample(EloutKind which) {
   Kind& k = kinds_[static_cast<int>(which)];
+  if (which == EloutKind::shell && !rot_nodes_.empty() && cycle_ != sim_.cycle())
+    throw std::logic_error("ElementOutput::sample: advance() was not called after every step");
   const std::vector<double>& x = sim_.coordinates();
   const std::vector<double>& x0 = sim_.initial_coordinates();
   const std::size_t P = static_cast<std::size_t>(k.P);
@@ -192,21 +238,18 @@ EloutSample ElementOutput::sample(EloutKind which) {
     }
     const StructuralBlock& b = *sim_.structural_blocks()[c.block];
     b.point_values(c.local, s, ep);
-    double X0[4], Y0[4], Z0[4], X[4], Y[4], Z[4], e[3];
+    double X0[4], Y0[4], Z0[4], X[4], Y[4], Z[4];
     for (int a = 0; a < 4; ++a) {
       const std::size_t n = 3 * static_cast<std::size_t>(b.conn[4 * static_cast<std::size_t>(c.local) + a]);
       X0[a] = x0[n], Y0[a] = x0[n + 1], Z0[a] = x0[n + 2];
       X[a] = x[n], Y[a] = x[n + 1], Z[a] = x[n + 2];
     }
-    double* eps = &k.strain[i * 6];
+    Mat3 R[4];
+    for (int a = 0; a < 4; ++a) R[a] = c.rot[a] < 0 ? Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1} : rot_[c.rot[a]];
     const auto* sl = dynamic_cast<const ShellLikeBlock*>(&b);
-    if (shell_membrane_strain(X0, Y0, Z0, X, Y, Z, e)) {
-      const double zz = sl && c.t0 > 0 ? std::log(sl->thickness(c.local) / c.t0) : 0.0;
-      const double v[6] = {e[0], e[1], zz, e[2], 0.0, 0.0};
-      std::copy(v, v + 6, eps);
-    } else {
-      std::fill(eps, eps + 6, kNaN);
-    }
+    double* eps = &k.strain[i * 18];
+    const double t = sl ? sl->thickness(c.local) : 0.0;
+    if (!shell_surface_strains(X0, Y0, Z0, X, Y, Z, R, t, c.t0, eps)) std::fill(eps, eps + 18, kNaN);
   }
   return {sim_.time(), k.stress.data(), k.strain.data(), k.plastic.data()};
 }

@@ -419,6 +419,7 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
         sim.capture_sections(secforc.would_be_due(t_next) || may_end);
       }
       sim.step();
+      if (!elout.empty()) elout.advance();  // the chosen shells' nodal rotations
       new_contact_notes();
       const bool last = sim.finished();
       const double t = sim.time();

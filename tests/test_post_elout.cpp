@@ -27,7 +27,8 @@ constexpr int kRows = 21;                 // t = 0, 0.1, ..., 2 ms (deck units m
 double bump(int i) { return std::sin(3.14159265358979 * i / 20.0); }  // 0 .. 1 (i = 10) .. 0
 double tent(int i) { return std::min(i, 14 - i) > 0 ? std::min(i, 14 - i) : 0; }  // peak 7 at i = 7
 
-// Shells 11, 12, 13 (rib "r4l") and 21 (rib "r5l"); strain per element (xx yy zz xy yz zx):
+// Shells 11, 12, 13 (rib "r4l") and 21 (rib "r5l"); mid-surface strain T per element (xx yy zz xy yz zx),
+// inner surface 0.5 T, outer 1.5 T (membrane T plus and minus a bending part 0.5 T):
 //  11: xx = 0.01 bump                        -> max principal 0.01 bump
 //  12: xx = 0.02, yy = -0.01, xy = 0.01 (x bump) -> 0.005 + sqrt(0.015^2 + 0.01^2) at the bump's peak
 //  13: xx = 0.001 i                           -> 0.02 at the end (below 12's peak)
@@ -42,8 +43,12 @@ fs::path write_run(const std::string& name) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < kRows; ++i) {
     const double b = bump(i);
-    std::vector<double> strain = {0.01 * b, 0, 0, 0, 0, 0,  0.02 * b, -0.01 * b, 0, 0.01 * b, 0, 0,
-                                  0.001 * i, 0, 0, 0, 0, 0, 0, 0, 0, 0.004 * tent(i), 0, 0};
+    const std::vector<double> mid = {0.01 * b, 0, 0, 0, 0, 0,  0.02 * b, -0.01 * b, 0, 0.01 * b, 0, 0,
+                                     0.001 * i, 0, 0, 0, 0, 0, 0, 0, 0, 0.004 * tent(i), 0, 0};
+    std::vector<double> strain(4 * 3 * 6);
+    for (int e = 0; e < 4; ++e)
+      for (int sf = 0; sf < 3; ++sf)
+        for (int k = 0; k < 6; ++k) strain[(e * 3 + sf) * 6 + k] = (0.5 + 0.5 * sf) * mid[e * 6 + k];
     std::vector<double> stress(4 * 2 * 6, 0.0), plastic(4 * 2, 0.0);
     for (int k = 0; k < 6; ++k) stress[(3 * 2 + 1) * 6 + k] = nan;  // shell 21 has one point
     plastic[3 * 2 + 1] = nan;
@@ -70,13 +75,20 @@ TEST(PostElout, ChannelComponentsPointsAndUnits) {
   // Shell 12 at the bump's peak (row 10, t = 1 ms): principal values of the 2D tensor, exact
   // up to the closed-form eigenvalue round-off (1e-15 relative).
   const double max12 = 0.005 + std::hypot(0.015, 0.01), min12 = 0.005 - std::hypot(0.015, 0.01);
+  // Default point "max": the largest over the surfaces, here the outer one (1.5 T).
   Channel c = read(elout("shell", 12, "strain", ""));  // default component: max_principal
   EXPECT_EQ(c.quantity, Quantity::dimensionless);
   EXPECT_NEAR(c.t[10], 1e-3, 1e-15);
-  EXPECT_NEAR(c.y[10], max12, 1e-15);
-  // min over the in-plane tensor's eigenvalues and zz = 0: the smaller of min12 (< 0) and 0.
-  EXPECT_NEAR(read(elout("shell", 12, "strain", "min_principal")).y[10], min12, 1e-15);
-  EXPECT_DOUBLE_EQ(read(elout("shell", 12, "strain", "xy")).y[10], 0.01);
+  EXPECT_NEAR(c.y[10], 1.5 * max12, 1e-15);
+  EXPECT_NEAR(read(elout("shell", 12, "strain", "", "mid")).y[10], max12, 1e-15);
+  EXPECT_NEAR(read(elout("shell", 12, "strain", "", "1")).y[10], max12, 1e-15);  // index 1 = mid
+  EXPECT_NEAR(read(elout("shell", 12, "strain", "", "inner")).y[10], 0.5 * max12, 1e-15);
+  EXPECT_NEAR(read(elout("shell", 12, "strain", "", "outer")).y[10], 1.5 * max12, 1e-15);
+  // min over the in-plane tensor's eigenvalues and zz = 0: the smaller of min12 (< 0) and 0; the
+  // largest of those over the surfaces is the inner one's, the smallest the outer one's.
+  EXPECT_NEAR(read(elout("shell", 12, "strain", "min_principal")).y[10], 0.5 * min12, 1e-15);
+  EXPECT_NEAR(read(elout("shell", 12, "strain", "min_principal", "min")).y[10], 1.5 * min12, 1e-15);
+  EXPECT_DOUBLE_EQ(read(elout("shell", 12, "strain", "xy", "mid")).y[10], 0.01);
   // Solid 5: point 1 carries xx = 0.1 i GPa; "max" over points and index 1 agree, index 0 is 0.
   c = read(elout("solid", 5, "stress", "xx"));
   EXPECT_EQ(c.quantity, Quantity::pressure);
@@ -89,8 +101,11 @@ TEST(PostElout, ChannelComponentsPointsAndUnits) {
   EXPECT_EQ(read(elout("shell", 21, "stress", "xx")).y[3], 0.0);
   EXPECT_EQ(error_of([&] { read(elout("shell", 21, "stress", "xx", "1")); }),
             "channel.point: shell element 21 has 1 points (0 to 0)");
-  EXPECT_EQ(error_of([&] { read(elout("shell", 12, "strain", "xx", "1")); }),
-            "channel.point: shell strain is one (membrane) value per element; point 1 does not exist");
+  EXPECT_EQ(error_of([&] { read(elout("shell", 12, "strain", "xx", "3")); }),
+            "channel.point: shell strain has the surfaces inner, mid, outer (0 to 2); point 3 does not exist");
+  EXPECT_EQ(error_of([&] { read(elout("shell", 12, "stress", "xx", "outer")); }),
+            "channel.point: 'outer' names a shell strain surface; shell stress has points (max, min or a point "
+            "index from 0)");
   EXPECT_EQ(error_of([&] { read(elout("shell", 12, "strain", "von_mises")); }),
             "channel.component: 'von_mises' (xx, yy, zz, xy, yz, zx, max_principal, min_principal)");
   EXPECT_EQ(error_of([&] { read(elout("shell", 99, "strain", "")); }),
@@ -132,23 +147,24 @@ TEST(PostElout, RibStrainPeaksPerRib) {
     ADD_FAILURE() << "no extra " << k;
     return 0.0;
   };
-  // r4l: element 12 at the bump's peak (t = 1 ms); r5l: element 21 at the tent's top (t = 0.7 ms).
-  // Values exact up to the eigenvalue round-off (1e-15); times are sample times (1e-15 s).
-  EXPECT_NEAR(extra("r4l"), 0.005 + std::hypot(0.015, 0.01), 1e-15);
+  // r4l: element 12 at the bump's peak (t = 1 ms); r5l: element 21 at the tent's top (t = 0.7 ms),
+  // both on the outer surface (1.5 T). Values exact up to the eigenvalue round-off (1e-15); times
+  // are sample times (1e-15 s).
+  EXPECT_NEAR(extra("r4l"), 1.5 * (0.005 + std::hypot(0.015, 0.01)), 1e-15);
   EXPECT_NEAR(extra("r4l.time_s"), 1e-3, 1e-15);
   EXPECT_EQ(extra("r4l.element"), 12.0);
-  EXPECT_NEAR(extra("r5l"), 0.028, 1e-15);
+  EXPECT_NEAR(extra("r5l"), 0.042, 1e-15);
   EXPECT_NEAR(extra("r5l.time_s"), 0.7e-3, 1e-15);
   EXPECT_EQ(extra("r5l.element"), 21.0);
-  EXPECT_NEAR(r.value, 0.028, 1e-15);  // the largest rib peak
+  EXPECT_NEAR(r.value, 0.042, 1e-15);  // the largest rib peak
   ASSERT_EQ(r.times.size(), 1u);
   EXPECT_NEAR(r.times[0], 0.7e-3, 1e-15);
   EXPECT_EQ(r.unit, "1");
   ASSERT_TRUE(r.rirv.has_value());
-  EXPECT_NEAR(*r.rirv, 0.028 / 0.03, 1e-14);
+  EXPECT_NEAR(*r.rirv, 0.042 / 0.03, 1e-14);
   ASSERT_EQ(r.curves.size(), 2u);  // one envelope per rib
-  EXPECT_NEAR(r.curves[0].y[10], 0.005 + std::hypot(0.015, 0.01), 1e-15);
-  EXPECT_NEAR(r.curves[0].y[20], 0.02, 1e-15);  // at the end element 13 leads the rib
+  EXPECT_NEAR(r.curves[0].y[10], 1.5 * (0.005 + std::hypot(0.015, 0.01)), 1e-15);
+  EXPECT_NEAR(r.curves[0].y[20], 0.03, 1e-15);  // at the end element 13 leads the rib
   // Bad input named by key.
   EXPECT_EQ(error_of([] { parse_post_config(R"({"criteria": [{"criterion": "rib_strain"}]})", "post.json"); }),
             "post.json: criteria[0].ribs: must be a non-empty list of {\"name\": ..., \"ids\": [element ids]}");
@@ -161,7 +177,13 @@ TEST(PostElout, RibStrainPeaksPerRib) {
               parse_post_config(R"({"criteria": [{"criterion": "rib_strain", "point": "top", "ribs": [{"ids": [1]}]}]})",
                                 "post.json");
             }),
-            "post.json: criteria[0].point: must be \"max\", \"min\" or a point index (integer from 0)");
+            "post.json: criteria[0].point: must be \"max\", \"min\", a point index (integer from 0) or \"inner\", "
+            "\"mid\", \"outer\"");
+  // A rib strain on the inner surface alone: 0.5 T, r5l's peak 0.014.
+  const PostConfig inner = parse_post_config(
+      R"({"criteria": [{"criterion": "rib_strain", "point": "inner", "ribs": [{"name": "r5l", "ids": [21]}]}]})",
+      "post.json");
+  EXPECT_NEAR(evaluate(inner, {{dir, "run"}})[0].value, 0.014, 1e-15);
   const PostConfig missing = parse_post_config(
       R"({"criteria": [{"criterion": "rib_strain", "ribs": [{"name": "r1", "ids": [12, 77]}]}]})", "post.json");
   EXPECT_EQ(error_of([&] { evaluate(missing, {{dir, "run"}}); }),

@@ -135,9 +135,12 @@ TEST(Elout, ShellStripMembraneStretch) {
         worst_s = std::max(worst_s, rel(sg[0], kE * ln));
         for (int k : {1, 2, 3, 4, 5}) worst_off = std::max(worst_off, std::abs(sg[k]) / (kE * ln));
       }
-      const double* ep = &s.strain[e * 6];
-      worst_e = std::max({worst_e, rel(ep[0], ln), rel(ep[1], -kNu * ln)});
-      for (int k : {2, 3, 4, 5}) worst_off = std::max(worst_off, std::abs(ep[k]) / ln);
+      // Inner, mid, outer surface: the rotations are held (no bending), so each is the membrane strain.
+      for (int sf = 0; sf < 3; ++sf) {
+        const double* ep = &s.strain[(e * 3 + sf) * 6];
+        worst_e = std::max({worst_e, rel(ep[0], ln), rel(ep[1], -kNu * ln)});
+        for (int k : {2, 3, 4, 5}) worst_off = std::max(worst_off, std::abs(ep[k]) / ln);
+      }
     }
     std::printf("shell ELFORM %d: sigma_xx vs E ln(lambda) %.3g, membrane strain vs closed form %.3g, others %.3g\n",
                 elform, worst_s, worst_e, worst_off);
@@ -182,6 +185,118 @@ TEST(Elout, HexBarPlasticStrainFromHardening) {
   // part (SIGY / E over eps_p, 0.4) would fail it.
   EXPECT_LT(worst_p, 1e-3);
   EXPECT_LT(worst_s, 1e-3);
+}
+
+// Pure bending by kinematics: a flat a x b element (quad and triangle) laid on a cylinder of radius R
+// about an axis along y (centre of curvature on the +z side), each node turned with the surface
+// (rotation -X/R about y), then everything turned by an arbitrary rigid rotation Q. Closed form in
+// the element frame (e1 along the chord): membrane xx = ln(c / a), c = 2 R sin(a / 2R) the chord,
+// yy = xy = zz = 0; curvature -1/R exactly (the fibre tilt differs by 2 sin(a / 2R) over the chord),
+// so xx(z) = ln(c / a) - z / R: inner (z = -t/2) + t / 2R, outer - t / 2R.
+TEST(Elout, ShellSurfaceStrainsOfABentElement) {
+  const double a = 0.1, b = 0.05, R = 0.5, t = 0.01;
+  const Mat3 Q = rotation_of({0.3, -1.1, 0.7});
+  const Mat3 I3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (bool tri : {false, true}) {
+    for (bool turned : {false, true}) {
+      const double px[4] = {0, a, a, tri ? a : 0}, py[4] = {0, 0, b, b};
+      double X0[4], Y0[4], Z0[4], X[4], Y[4], Z[4];
+      Mat3 Rn[4];
+      for (int n = 0; n < 4; ++n) {
+        X0[n] = px[n], Y0[n] = py[n], Z0[n] = 0;
+        const double phi = px[n] / R;
+        Vec3 x{R * std::sin(phi), py[n], R * (1 - std::cos(phi))};
+        Rn[n] = rotation_of({0, -phi, 0});
+        if (turned) x = mul(Q, x), Rn[n] = matmul(Q, Rn[n]);
+        X[n] = x[0], Y[n] = x[1], Z[n] = x[2];
+      }
+      double eps[18];
+      ASSERT_TRUE(shell_surface_strains(X0, Y0, Z0, X, Y, Z, Rn, t, t, eps));
+      const double em = std::log(2 * R * std::sin(a / (2 * R)) / a);
+      double worst = 0;
+      for (int sf = 0; sf < 3; ++sf) {
+        const double want[6] = {em - (sf - 1) * 0.5 * t / R, 0, 0, 0, 0, 0};
+        for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(eps[6 * sf + k] - want[k]));
+      }
+      std::printf("%s%s on R = %g: outer - inner %.15g (-t/R %.15g), worst component error %.3g\n",
+                  tri ? "triangle" : "quad", turned ? " turned" : "", R, eps[12] - eps[0], -t / R, worst);
+      // Round-off: components of order 1e-2 from a few dozen double operations (1e-16 relative);
+      // a first-order curvature (the tilt angle instead of its sine, or the arc instead of the chord)
+      // would be off by (a / R)^2 / 24 ~ 2e-3 relative of t / 2R = 1e-2, i.e. 2e-5.
+      EXPECT_LT(worst, 1e-13);
+      // Unturned fibres on the bent geometry: the mid surface does not depend on the fibres.
+      Mat3 I[4] = {I3, I3, I3, I3};
+      if (!turned) {
+        ASSERT_TRUE(shell_surface_strains(X0, Y0, Z0, X, Y, Z, I, t, t, eps));
+        EXPECT_NEAR(eps[6], em, 1e-15);  // round-off of a value of 4e-4
+      }
+    }
+  }
+}
+
+// A clamped strip (10 x 2 BT shells, nu = 0) under a settled tip load P: the surface strains are the
+// beam's, M(x) c / (E I) with M = P (L - x), c = t / 2, I = b t^3 / 12: outer (top, z = +t/2, the
+// concave side) -6 P (L - x_c) / (E b t^2), inner the opposite; the mid surface carries the axial
+// strain of the load's component along the turned strip only. ElementOutput runs alongside, advance()
+// after each step integrating the nodal rotations.
+TEST(Elout, ShellCantileverSurfaceStrainsMatchBeamBending) {
+  const double L = 100.0, b = 10.0, t = 1.0, E = 210.0, rho = 7.85e-6, P = 1e-4;  // mm, ms, kg, kN, GPa
+  Model m = test::shell_grid(10, 2, L, b, t, 2, 2, test::elastic(rho, E, 0.0), "*MAT_ELASTIC");
+  m.control.ihq = 4;
+  test::fix(m, nodes_where(m, [](double x, double, double) { return x == 0.0; }),
+            kDofX | kDofY | kDofZ | kDofRx | kDofRy | kDofRz);
+  const int c = test::add_curve(m, {0.0, 1e9}, {1.0, 1.0});
+  const std::vector<int> tip = nodes_where(m, [&](double x, double, double) { return x == L; });
+  for (int n : tip) m.nodal_loads.push_back({n, 3, c, P / tip.size(), {}});
+  // As tests/test_solver_shell.cpp: mass damping twice the first bending frequency, 12 periods.
+  const double I = b * t * t * t / 12.0;
+  const double w1 = 1.875104 * 1.875104 * std::sqrt(E * I / (rho * b * t * L * L * L * L));
+  MassDamping d;
+  d.value = 2.0 * w1;
+  m.damping.push_back(d);
+  m.control.end_time = 12 * 2 * M_PI / w1;
+  for (int e = 0; e < 20; ++e) m.output.history_shells.push_back(e);
+  Simulation sim(m);
+  ElementOutput out(sim);
+  ElementOutput missed(sim);  // never advanced
+  while (!sim.finished()) {
+    sim.step();
+    out.advance();
+  }
+  EXPECT_THROW(missed.sample(EloutKind::shell), std::logic_error);
+  const EloutSample s = out.sample(EloutKind::shell);
+  const StructuralBlock& blk = *sim.structural_blocks()[0];
+  std::vector<std::vector<double>> res;
+  blk.outputs(res);  // res[4]: M_xx per unit width
+  const double root = 6 * P * L / (E * b * t * t);
+  double worst = 0, worst_m = 0, worst_mid = 0;
+  for (int e = 0; e < 20; ++e) {
+    double xc = 0;
+    for (int a = 0; a < 4; ++a) xc += 0.25 * sim.initial_coordinates()[3 * blk.conn[4 * e + a]];
+    const double* inner = &s.strain[(e * 3 + 0) * 6];
+    const double* mid = &s.strain[(e * 3 + 1) * 6];
+    const double* outer = &s.strain[(e * 3 + 2) * 6];
+    const double bend = 0.5 * (outer[0] - inner[0]);
+    worst = std::max(worst, std::abs(bend + 6 * P * (L - xc) / (E * b * t * t)) / root);
+    // The same curvature from the element's own stresses: M_xx = E t^3 / 12 kappa (nu = 0), so the
+    // outer bending strain is t/2 * 12 M_xx / (E t^3).
+    worst_m = std::max(worst_m, std::abs(bend - 6 * res[4][e] / (E * t * t)) / root);
+    worst_mid = std::max(worst_mid, std::abs(mid[0]) / root);
+  }
+  std::printf("cantilever: outer bending strain vs -6P(L-x)/(Ebt^2) %.3g of the root value %.4g; vs the "
+              "element's M_xx %.3g; mid-surface xx / root %.3g\n",
+              worst, root, worst_m, worst_mid);
+  // 1 % of the root value, the tolerance of the resultants of this settled cantilever
+  // (tests/test_solver_shell.cpp: the one-point centre moment is exact for the linear moment field,
+  // residual vibration < 1e-4, lever-arm change of order (w/L)^2).
+  EXPECT_LT(worst, 0.01);
+  // Against the element's own moment: both from the same nodal rotations to first order (the
+  // kernel integrates curvature rates in the turning frame, advance() the total rotations); they part
+  // by the rotation squared, theta_tip^2 = 8e-6 of the value (measured 1.2e-8).
+  EXPECT_LT(worst_m, 1e-5);
+  // Mid surface: the tip load's component P sin(theta) along the strip, theta <= 0.003, gives
+  // P theta / (E b t) = 1.4e-10, 5e-6 of the root bending strain: bound 1e-4.
+  EXPECT_LT(worst_mid, 1e-4);
 }
 
 // A hex bar and a shell strip in one model, run by hbm's run loop. `big`: 48 x 9 x 9 hexes (3888
@@ -250,7 +365,7 @@ std::vector<double> dataset(const std::filesystem::path& file, const char* name)
 }
 
 // history.h5 /elout/solid and /elout/shell: ids, points, time (t = 0, every DT, the end),
-// stress T x E x P x 6, strain (solids T x E x P x 6, shells T x E x 6), plastic_strain T x E x P.
+// stress T x E x P x 6, strain (solids T x E x P x 6, shells T x E x 3 x 6), plastic_strain T x E x P.
 TEST(Elout, HistoryFileLayout) {
   const auto file = run_to(both(true), "elout_layout", 1);
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -278,13 +393,13 @@ TEST(Elout, HistoryFileLayout) {
   EXPECT_EQ(dims("/elout/solid/strain"), (std::vector<hsize_t>{6, 2, 1, 6}));
   EXPECT_EQ(dims("/elout/solid/plastic_strain"), (std::vector<hsize_t>{6, 2, 1}));
   EXPECT_EQ(dims("/elout/shell/stress"), (std::vector<hsize_t>{6, 1, 2, 6}));
-  EXPECT_EQ(dims("/elout/shell/strain"), (std::vector<hsize_t>{6, 1, 6}));
+  EXPECT_EQ(dims("/elout/shell/strain"), (std::vector<hsize_t>{6, 1, 3, 6}));
   EXPECT_EQ(dims("/elout/shell/plastic_strain"), (std::vector<hsize_t>{6, 1, 2}));
   const auto strain = test::read_dataset<double>(f, "/elout/shell/strain");
   H5Fclose(f);
   // t = 0: undeformed; the end of the ramp's first quarter: strain xx = ln(1 + stretch t / ramp).
-  for (int k = 0; k < 6; ++k) EXPECT_EQ(strain[k], 0.0);
-  EXPECT_GT(strain[5 * 6], 0.0);
+  for (int k = 0; k < 18; ++k) EXPECT_EQ(strain[k], 0.0);
+  for (int sf = 0; sf < 3; ++sf) EXPECT_GT(strain[(5 * 3 + sf) * 6], 0.0);
 }
 
 // /elout only reads: every other output of the run is bitwise the same with and without it.
