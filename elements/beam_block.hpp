@@ -102,6 +102,21 @@ class BeamBlock final : public StructuralBlock {
   void output(std::vector<double>& value) const override { value = force_; }
   const char* output_name() const override { return "axial_force"; }
 
+  /// Section points (history.h5 /elout/beam): stress {rr, 0, 0, rs, 0, rt} in the
+  /// co-rotational frame and the law's plastic strain (0 for laws without).
+  int points() const override { return sec_.n; }
+  void point_values(int e, double* stress_out, double* plastic) const override {
+    const double* sg = stress(e);
+    for (int k = 0; k < sec_.n; ++k) {
+      const double* p = sg + beam::kStressComponents * k;
+      const double v[6] = {p[0], 0.0, 0.0, p[1], 0.0, p[2]};
+      for (int c = 0; c < 6; ++c) stress_out[6 * k + c] = v[c];
+      const auto& st = state_[static_cast<std::size_t>(e) * sec_.n + k];
+      if constexpr (requires { law_.plastic_strain(st); }) plastic[k] = law_.plastic_strain(st);
+      else plastic[k] = 0.0;
+    }
+  }
+
   /// axial_force and the other section resultants from the section-point
   /// stresses in the co-rotational frame (r along n1-n2, s, t; point k at
   /// s = y_k, t = z_k): Q_s = int sigma_rs dA, Q_t = int sigma_rt dA,

@@ -191,11 +191,99 @@ std::array<double, 3> principal_values(const double* s) {
   return e;
 }
 
+namespace {
+
+/// /elout/beam: a resultant (T, E, 6) or a section-point value (T, E, P) reduced over the points.
+std::vector<RawSignal> read_elout_beam_signals(HistoryFile& h, const RunChannelSpec& spec, const std::vector<int>& ids,
+                                               const RunUnits& units) {
+  if (!h.has("elout/beam"))
+    throw std::invalid_argument(
+        fmt::format("run {}: history.h5 has no /elout/beam (the deck has no *DATABASE_HISTORY_BEAM beams)", h.run()));
+  static constexpr std::string_view kResultants[] = {"axial_force", "shear_force_s", "shear_force_t",
+                                                     "moment_s",    "moment_t",      "torque"};
+  const std::string quantity = spec.quantity.empty() ? std::string("axial_force") : spec.quantity;
+  const auto res = std::find(std::begin(kResultants), std::end(kResultants), quantity);
+  const bool resultant = res != std::end(kResultants);
+  if (!resultant && quantity != "axial_stress" && quantity != "plastic_strain")
+    throw std::invalid_argument(fmt::format("channel.quantity: elout beam has no '{}' (known: axial_force, "
+                                            "shear_force_s, shear_force_t, moment_s, moment_t, torque, "
+                                            "axial_stress, plastic_strain)",
+                                            quantity));
+  if (!spec.component.empty())
+    throw std::invalid_argument(fmt::format("channel.component: elout beam {} is a scalar", quantity));
+  const std::string point = spec.point.empty() ? std::string("max") : spec.point;
+  int index = -1;  // -1 max, -2 min
+  if (point == "min") {
+    index = -2;
+  } else if (point != "max") {
+    char* end = nullptr;
+    const long v = std::strtol(point.c_str(), &end, 10);
+    if (*end != '\0' || v < 0)
+      throw std::invalid_argument(fmt::format("channel.point: '{}' (max, min or a section point index from 0)", point));
+    index = static_cast<int>(v);
+  }
+  if (resultant && point != "max")
+    throw std::invalid_argument(fmt::format("channel.point: elout beam {} is a resultant (no points)", quantity));
+  const auto all_ids = h.read<int>("elout/beam/ids");
+  const auto points = h.read<int>("elout/beam/points");
+  std::vector<hsize_t> dims;
+  const auto data = h.read<double>(fmt::format("elout/beam/{}", resultant ? "resultants" : quantity), &dims);
+  auto t = h.read<double>("elout/beam/time");
+  const std::size_t rows = std::min(t.size(), dims.empty() ? std::size_t{0} : static_cast<std::size_t>(dims[0]));
+  t.resize(rows);
+  for (double& x : t) x *= units.factor(Quantity::time);
+  const std::size_t E = all_ids.size(), W = dims.size() > 2 ? static_cast<std::size_t>(dims[2]) : 1;
+  const Quantity q = quantity == "axial_force" || quantity.starts_with("shear") ? Quantity::force
+                     : resultant                                                ? Quantity::moment
+                     : quantity == "axial_stress"                               ? Quantity::pressure
+                                                                                : Quantity::dimensionless;
+  const double f = units.factor(q);
+  std::vector<RawSignal> out;
+  for (int id : ids) {
+    const auto it = std::find(all_ids.begin(), all_ids.end(), id);
+    if (it == all_ids.end())
+      throw std::invalid_argument(fmt::format("run {}: beam element {} is not in /elout/beam/ids (there: {})", h.run(),
+                                              id, id_list(all_ids)));
+    const std::size_t e = static_cast<std::size_t>(it - all_ids.begin());
+    const std::size_t np = static_cast<std::size_t>(points[e]);
+    if (!resultant && np == 0)
+      throw std::invalid_argument(fmt::format(
+          "channel.quantity: beam element {} has no section points (resultant beam or truss): no {}", id, quantity));
+    if (index >= 0 && static_cast<std::size_t>(index) >= np)
+      throw std::invalid_argument(
+          fmt::format("channel.point: beam element {} has {} section points (0 to {})", id, np, np - 1));
+    RawSignal r;
+    r.name = resultant ? fmt::format("beam {} {}", id, quantity) : fmt::format("beam {} {} point {}", id, quantity, point);
+    r.quantity = q;
+    r.t = t;
+    std::vector<double> y(rows);
+    for (std::size_t i = 0; i < rows; ++i) {
+      if (resultant) {
+        y[i] = data[(i * E + e) * 6 + static_cast<std::size_t>(res - std::begin(kResultants))] * f;
+        continue;
+      }
+      double best = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t p = 0; p < np; ++p) {
+        if (index >= 0 && p != static_cast<std::size_t>(index)) continue;
+        const double x = data[(i * E + e) * W + p];
+        if (std::isnan(best) || (index == -2 ? x < best : x > best)) best = x;
+      }
+      y[i] = best * f;
+    }
+    r.components.push_back(std::move(y));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<RawSignal> read_elout_signals(const fs::path& run_dir, const RunChannelSpec& spec,
                                           const std::vector<int>& ids, const RunUnits& units) {
   HistoryFile h(run_dir);
+  if (spec.kind == "beam") return read_elout_beam_signals(h, spec, ids, units);
   if (spec.kind != "solid" && spec.kind != "shell")
-    throw std::invalid_argument(fmt::format("channel.kind: '{}' (solid or shell)", spec.kind));
+    throw std::invalid_argument(fmt::format("channel.kind: '{}' (solid, shell or beam)", spec.kind));
   const std::string group = fmt::format("elout/{}", spec.kind);
   if (!h.has(group))
     throw std::invalid_argument(fmt::format("run {}: history.h5 has no /{} (the deck has no *DATABASE_HISTORY_{})",

@@ -165,6 +165,7 @@ struct HistoryWriter::Impl {
   Series abstat;  // created by add_abstat
   Series secforc;  // created by add_secforc
   std::array<Series, 2> elout;  // /elout/solid, /elout/shell, created by add_elout
+  Series elout_beam;            // /elout/beam, created by add_elout_beam
   h5::Hid elout_group;          // /elout, made by the first add_elout
   SbtoutSeries sbtout;  ///< /sbtout (post/sbtout.hpp), made by enable_sbtout
   bool finished = false;
@@ -315,6 +316,27 @@ void HistoryWriter::append_elout(EloutKind kind, const EloutSample& s) {
   impl_->elout[static_cast<std::size_t>(kind)].append(s.time, src, "EloutSample");
 }
 
+void HistoryWriter::add_elout_beam(const std::vector<int>& element_ids, const std::vector<int>& points) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::add_elout_beam after finish()");
+  Series& s = impl_->elout_beam;
+  if (s.items != 0) throw std::logic_error("HistoryWriter::add_elout_beam called twice");
+  if (points.size() != element_ids.size())
+    throw std::invalid_argument("HistoryWriter::add_elout_beam: one point count per id");
+  if (element_ids.empty()) return;
+  // At least one (NaN) point column, so every beam group has the same datasets.
+  const hsize_t P = std::max<hsize_t>(1, static_cast<hsize_t>(*std::max_element(points.begin(), points.end())));
+  h5::ErrorSilencer quiet;
+  if (!impl_->elout_group.valid()) impl_->elout_group = h5::create_group(impl_->file.get(), "elout", impl_->path);
+  const std::array<SeriesField, 3> fields{{{"resultants", {6, 0}}, {"axial_stress", {P, 0}}, {"plastic_strain", {P, 0}}}};
+  s.create(impl_->elout_group.get(), "beam", fields, element_ids, impl_->path, &points);
+}
+
+void HistoryWriter::append_elout_beam(const EloutBeamSample& s) {
+  if (impl_->finished) throw std::logic_error("HistoryWriter::append_elout_beam after finish()");
+  const double* src[] = {s.resultants, s.axial_stress, s.plastic_strain};
+  impl_->elout_beam.append(s.time, src, "EloutBeamSample");
+}
+
 void HistoryWriter::enable_sbtout(const std::vector<int>& belt_ids, const std::vector<int>& retractor_ids,
                                   const std::vector<int>& slipring_ids, const std::vector<int>& pretensioner_ids) {
   h5::ErrorSilencer quiet;
@@ -348,6 +370,7 @@ void HistoryWriter::Impl::write_buffers() {
   abstat.write(path);
   secforc.write(path);
   for (Series& s : elout) s.write(path);
+  elout_beam.write(path);
   sbtout.write(path);
 }
 
@@ -376,6 +399,7 @@ void HistoryWriter::finish() {
   m.abstat.close();
   m.secforc.close();
   for (Series& s : m.elout) s.close();
+  m.elout_beam.close();
   m.elout_group.reset();
   m.sbtout.close();
   if (!m.file.reset()) h5::fail("cannot close HDF5 file", m.path);

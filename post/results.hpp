@@ -142,6 +142,18 @@ struct EloutSample {
 /// Which /elout group.
 enum class EloutKind { solid = 0, shell = 1 };
 
+/// One row of /elout/beam for E beam elements of at most P section points
+/// (docs/hdf5-schema.md): resultants E*6 (N, Q_s, Q_t, M_s, M_t, torque in the
+/// element's r, s, t axes), axial_stress and plastic_strain E*P (Hughes-Liu
+/// section points; NaN past an element's own count, all NaN for resultant beams
+/// and trusses).
+struct EloutBeamSample {
+  double time = 0;
+  const double* resultants = nullptr;
+  const double* axial_stress = nullptr;
+  const double* plastic_strain = nullptr;
+};
+
 /// One row of /muscles for the M muscle elements: muscle length, its rate,
 /// activation and the active, passive and damping force parts (M each).
 struct MusclesSample {
@@ -240,6 +252,9 @@ class HistoryWriter {
   /// counts (P = the largest); before the first flush with rows; empty ids: none.
   void add_elout(EloutKind kind, const std::vector<int>& element_ids, const std::vector<int>& points);
   void append_elout(EloutKind kind, const EloutSample& s);
+  /// Creates /elout/beam for these beam elements and section point counts (0: resultants only).
+  void add_elout_beam(const std::vector<int>& element_ids, const std::vector<int>& points);
+  void append_elout_beam(const EloutBeamSample& s);
   void flush();
   void finish();
 

@@ -9,7 +9,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "elements/muscle_line.hpp"
 #include "elements/shell_bt.hpp"
+#include "elements/truss.hpp"
 #include "elements/shell_like_block.hpp"
 #include "elements/solid_block.hpp"
 #include "solver/simulation.hpp"
@@ -186,6 +188,44 @@ ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim), t_last_(sim.tim
     }
     rot_.assign(rot_nodes_.size(), Mat3{1, 0, 0, 0, 1, 0, 0, 0, 1});
   }
+  if (!m.output.history_beams.empty()) {
+    static const std::vector<std::string> kResultants{"axial_force", "shear_force_s", "shear_force_t",
+                                                      "moment_s",    "moment_t",      "torque"};
+    struct Where {
+      int block = -1, local = -1;
+    };
+    std::vector<Where> where(m.beams.size());
+    for (std::size_t b = 0; b < sim.structural_blocks().size(); ++b) {
+      const StructuralBlock& blk = *sim.structural_blocks()[b];
+      if (blk.kind != StructuralKind::beam && blk.kind != StructuralKind::truss) continue;
+      for (int e = 0; e < blk.size(); ++e) where[blk.element_index[e]] = {static_cast<int>(b), e};
+    }
+    for (int i : m.output.history_beams) {
+      const Where& w = where[static_cast<std::size_t>(i)];
+      const StructuralBlock* blk = w.block < 0 ? nullptr : sim.structural_blocks()[w.block].get();
+      if (blk && dynamic_cast<const MuscleBlock*>(blk)) continue;  // a muscle: /muscles
+      const bool truss = blk && dynamic_cast<const TrussBlock*>(blk);
+      const bool resultant = blk && !truss && blk->output_names() == kResultants;
+      if (!truss && !resultant) {
+        notes_.push_back(fmt::format("{}: beam element {} (*DATABASE_HISTORY_BEAM) {}: not in /elout",
+                                     m.where(m.beams.loc[i]), m.beams.id[i],
+                                     blk ? "is a discrete beam (no element output yet)" : "is in a rigid part"));
+        continue;
+      }
+      beam_.ids.push_back(m.beams.id[i]);
+      beam_.points.push_back(truss ? 0 : blk->points());
+      beam_.chosen.push_back({w.block, w.local, 0.0});
+      beam_.truss.push_back(truss ? 1 : 0);
+      if (!truss && std::find(beam_.blocks.begin(), beam_.blocks.end(), w.block) == beam_.blocks.end())
+        beam_.blocks.push_back(w.block);
+    }
+    for (int p : beam_.points) beam_.P = std::max(beam_.P, p);
+    const std::size_t E = beam_.ids.size(), P = static_cast<std::size_t>(beam_.P);
+    beam_.resultants.assign(E * 6, kNaN);
+    beam_.axial.assign(E * P, kNaN);
+    beam_.plastic.assign(E * P, kNaN);
+    beam_.stress_scratch.assign(P * 6, 0.0);
+  }
   for (Kind& k : kinds_) {
     k.P = k.points.empty() ? 0 : *std::max_element(k.points.begin(), k.points.end());
     const std::size_t E = k.ids.size(), P = static_cast<std::size_t>(k.P);
@@ -194,6 +234,31 @@ ElementOutput::ElementOutput(const Simulation& sim) : sim_(sim), t_last_(sim.tim
   }
   kinds_[0].strain.assign(kinds_[0].ids.size() * kinds_[0].P * 6, kNaN);
   kinds_[1].strain.assign(kinds_[1].ids.size() * 3 * 6, kNaN);
+}
+
+EloutBeamSample ElementOutput::sample_beams() {
+  // Resultant beams: the blocks' element results, one pass per block at output times.
+  std::vector<std::vector<std::vector<double>>> res(beam_.blocks.size());
+  for (std::size_t j = 0; j < beam_.blocks.size(); ++j) sim_.structural_blocks()[beam_.blocks[j]]->outputs(res[j]);
+  const std::size_t P = static_cast<std::size_t>(beam_.P);
+  for (std::size_t i = 0; i < beam_.chosen.size(); ++i) {
+    const Chosen& c = beam_.chosen[i];
+    const StructuralBlock& b = *sim_.structural_blocks()[c.block];
+    double* r = &beam_.resultants[6 * i];
+    if (beam_.truss[i]) {
+      r[0] = b.output_value(c.local);
+      for (int k = 1; k < 6; ++k) r[k] = 0.0;  // a pin-jointed bar carries no shear, moment or torque
+      continue;
+    }
+    const std::size_t j =
+        static_cast<std::size_t>(std::find(beam_.blocks.begin(), beam_.blocks.end(), c.block) - beam_.blocks.begin());
+    for (int k = 0; k < 6; ++k) r[k] = res[j][k][static_cast<std::size_t>(c.local)];
+    const int np = beam_.points[i];
+    if (np == 0) continue;
+    b.point_values(c.local, beam_.stress_scratch.data(), &beam_.plastic[i * P]);
+    for (int p = 0; p < np; ++p) beam_.axial[i * P + p] = beam_.stress_scratch[6 * p];
+  }
+  return {sim_.time(), beam_.resultants.data(), beam_.axial.data(), beam_.plastic.data()};
 }
 
 void ElementOutput::advance() {

@@ -16,6 +16,9 @@
 //    (each node's total rotation since t = 0 applied to the element's initial
 //    normal), zz = ln(t / t0), transverse shear 0.
 // Shear strains are tensor components (half the engineering shear).
+//  * beams (/elout/beam): the section resultants N, Q_s, Q_t, M_s, M_t, torque of
+//    the blocks (the states.h5 element results; trusses: N, the rest 0) and, for
+//    Hughes-Liu beams, the axial stress and plastic strain per section point.
 //
 // The shells' nodal rotations are not state of the solver (the shell kernel
 // integrates curvature rates): advance(), called after every Simulation::step,
@@ -42,7 +45,13 @@ class ElementOutput {
 
   const std::vector<int>& ids(EloutKind k) const { return kind(k).ids; }
   const std::vector<int>& points(EloutKind k) const { return kind(k).points; }
-  bool empty() const { return kinds_[0].ids.empty() && kinds_[1].ids.empty(); }
+  bool empty() const { return kinds_[0].ids.empty() && kinds_[1].ids.empty() && beam_.ids.empty(); }
+  /// *DATABASE_HISTORY_BEAM beams (Hughes-Liu, Belytschko-Schwer, trusses; muscle
+  /// elements go to /muscles) and their section point counts (0: resultants only).
+  const std::vector<int>& beam_ids() const { return beam_.ids; }
+  const std::vector<int>& beam_points() const { return beam_.points; }
+  /// The beams' resultants and section-point values at the current state.
+  EloutBeamSample sample_beams();
   const std::vector<std::string>& notes() const { return notes_; }
 
   /// Integrates the chosen shells' nodal rotations over the step just taken
@@ -67,8 +76,17 @@ class ElementOutput {
   };
   const Kind& kind(EloutKind k) const { return kinds_[static_cast<int>(k)]; }
 
+  struct Beams {
+    std::vector<int> ids, points;
+    std::vector<Chosen> chosen;
+    std::vector<char> truss;          ///< per chosen: a truss (axial force only)
+    std::vector<int> blocks;          ///< distinct blocks of the chosen resultant beams
+    int P = 1;
+    std::vector<double> resultants, axial, plastic, stress_scratch;
+  };
   const Simulation& sim_;
   Kind kinds_[2];
+  Beams beam_;
   std::vector<int> rot_nodes_;  ///< nodes of the chosen shells whose rotations are integrated
   std::vector<Mat3> rot_;       ///< their rotations since t = 0
   double t_last_ = 0.0;         ///< time of the last advance()

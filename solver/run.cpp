@@ -362,9 +362,11 @@ RunSummary run_simulation(const Model& model, const RunOptions& options) {
   }
   constexpr EloutKind kEloutKinds[] = {EloutKind::solid, EloutKind::shell};
   for (EloutKind k : kEloutKinds) history.add_elout(k, elout.ids(k), elout.points(k));
+  history.add_elout_beam(elout.beam_ids(), elout.beam_points());
   auto write_elout = [&] {
     for (EloutKind k : kEloutKinds)
       if (!elout.ids(k).empty()) history.append_elout(k, elout.sample(k));
+    if (!elout.beam_ids().empty()) history.append_elout_beam(elout.sample_beams());
   };
   Snapshot snap(sim, mesh);
 

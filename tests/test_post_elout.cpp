@@ -193,6 +193,55 @@ TEST(PostElout, RibStrainPeaksPerRib) {
   fs::remove_all(dir);
 }
 
+// /elout/beam: beam 7 (Hughes-Liu, 2 section points: axial stress +-0.1 i GPa, plastic strain 0.001 i at
+// point 1) and truss 8 (no points); resultants N = 0.5 i kN, M_s = 2 i kN mm, the rest 0.
+TEST(PostElout, BeamResultantsAndSectionPoints) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("hbm_post_elout_beam_{}", getpid());
+  fs::remove_all(dir);
+  {
+    HistoryWriter w(dir, {});
+    w.add_elout_beam({7, 8}, {2, 0});
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i < kRows; ++i) {
+      const std::vector<double> res = {0.5 * i, 0, 0, 2.0 * i, 0, 0, 0.5 * i, 0, 0, 0, 0, 0};
+      const std::vector<double> axial = {-0.1 * i, 0.1 * i, nan, nan}, plastic = {0, 0.001 * i, nan, nan};
+      w.append_elout_beam({0.1 * i, res.data(), axial.data(), plastic.data()});
+    }
+    w.finish();
+  }
+  const RunUnits units;  // mm, ms, kg: force kN -> N, moment kN mm -> N m, stress GPa -> Pa
+  auto read = [&](int id, const std::string& q, const std::string& point = "max") {
+    return finish_signal(read_run_signal(dir, elout("beam", id, q, "", point), units), 0);
+  };
+  EXPECT_NEAR(read(7, "axial_force").y[4], 2000.0, 1e-9);  // 0.5 * 4 kN
+  EXPECT_EQ(read(7, "axial_force").quantity, Quantity::force);
+  EXPECT_NEAR(read(7, "moment_s").y[4], 8.0, 1e-12);       // 8 kN mm = 8 N m
+  EXPECT_EQ(read(7, "moment_s").quantity, Quantity::moment);
+  EXPECT_EQ(read(7, "torque").y[4], 0.0);
+  EXPECT_NEAR(read(8, "axial_force").y[4], 2000.0, 1e-9);
+  EXPECT_NEAR(read(7, "axial_stress").y[4], 0.4e9, 1e-3);          // max over the points
+  EXPECT_NEAR(read(7, "axial_stress", "min").y[4], -0.4e9, 1e-3);
+  EXPECT_NEAR(read(7, "axial_stress", "0").y[4], -0.4e9, 1e-3);
+  EXPECT_NEAR(read(7, "plastic_strain").y[20], 0.02, 1e-15);
+  EXPECT_EQ(error_of([&] { read(8, "axial_stress"); }),
+            "channel.quantity: beam element 8 has no section points (resultant beam or truss): no axial_stress");
+  EXPECT_EQ(error_of([&] { read(7, "axial_stress", "2"); }),
+            "channel.point: beam element 7 has 2 section points (0 to 1)");
+  EXPECT_EQ(error_of([&] { read(7, "moment_s", "min"); }),
+            "channel.point: elout beam moment_s is a resultant (no points)");
+  EXPECT_EQ(error_of([&] { read(7, "strain"); }),
+            "channel.quantity: elout beam has no 'strain' (known: axial_force, shear_force_s, shear_force_t, "
+            "moment_s, moment_t, torque, axial_stress, plastic_strain)");
+  EXPECT_EQ(error_of([&] { read(9, "axial_force"); }),
+            fmt::format("run {}: beam element 9 is not in /elout/beam/ids (there: 7, 8)", dir.string()));
+  const fs::path none = write_run("nobeam");
+  EXPECT_EQ(error_of([&] { finish_signal(read_run_signal(none, elout("beam", 7, "axial_force", ""), units), 0); }),
+            fmt::format("run {}: history.h5 has no /elout/beam (the deck has no *DATABASE_HISTORY_BEAM beams)",
+                        none.string()));
+  fs::remove_all(none);
+  fs::remove_all(dir);
+}
+
 // The example of docs/user-guide.md's element-output section parses.
 TEST(PostElout, UserGuideEloutExampleParses) {
   std::ifstream in(fs::path(HBM_SOURCE_DIR) / "docs" / "user-guide.md");

@@ -17,6 +17,7 @@
 #include <filesystem>
 
 #include "h5_read.hpp"
+#include "elements/beam_hl.hpp"
 #include "solver/element_output.hpp"
 #include "solver/run.hpp"
 #include "solver/simulation.hpp"
@@ -297,6 +298,171 @@ TEST(Elout, ShellCantileverSurfaceStrainsMatchBeamBending) {
   // Mid surface: the tip load's component P sin(theta) along the strip, theta <= 0.003, gives
   // P theta / (E b t) = 1.4e-10, 5e-6 of the root bending strain: bound 1e-4.
   EXPECT_LT(worst_mid, 1e-4);
+}
+
+// ---------------------------------------------------------------- beams (/elout/beam)
+std::filesystem::path run_to(const Model& m, const char* name, int threads);  // below
+
+// Units mm, ms, kg, kN, GPa (steel). n elements of part 1 along x from 0 to L; section `sec`.
+constexpr double kBE = 210.0, kBRho = 7.85e-6;
+Model beam_line(int n, double L, const SectionBeam& sec) {
+  Model m;
+  m.files = {"<test>"};
+  for (int i = 0; i <= n; ++i) test::add_node(m, L * i / n, 0, 0);
+  m.materials.push_back({1, "*MAT_ELASTIC", "", test::elastic(kBRho, kBE, 0.3), {0, 3}});
+  m.beam_sections.push_back(sec);
+  test::add_part(m, SectionKind::beam, 0, 0);
+  for (int i = 0; i < n; ++i) {
+    m.beams.id.push_back(101 + i);
+    m.beams.part_index.push_back(0);
+    m.beams.nodes.push_back({i, i + 1, -1});
+    m.beams.loc.push_back({});
+  }
+  for (int i = 0; i < n; ++i) m.output.history_beams.push_back(i);
+  return m;
+}
+
+// A Hughes-Liu (ELFORM 1, 4 x 2 rectangle, 2 x 2 Gauss points) and a Belytschko-Schwer (ELFORM 2, the
+// same A and I) cantilever, clamped at x = 0, settled under a tip load P along z (default
+// orientation: s = global y, t = global z). Statics at each element centre x_c: |M_s| = P (L - x_c),
+// |Q_t| = P, N = Q_s = M_t = torque = 0; the root moment (the centre moments extrapolated to x = 0)
+// is P L; Hughes-Liu section point k at t_k: axial stress M_s t_k / I, |.| = P (L - x_c) |t_k| / I
+// with I = TS TT^3 / 12, no plastic strain (*MAT_ELASTIC).
+TEST(Elout, BeamCantileverResultantsAndSectionStresses) {
+  const double L = 100.0, P = 1e-3, ts = 4.0, tt = 2.0, I = ts * tt * tt * tt / 12.0, A = ts * tt;
+  const int n = 10;
+  for (int elform : {1, 2}) {
+    SectionBeam sec;
+    sec.id = 1, sec.elform = elform, sec.cst = 0, sec.qr = 2;
+    sec.ts1 = sec.ts2 = ts, sec.tt1 = sec.tt2 = tt;
+    if (elform == 2) sec.a = A, sec.iss = I, sec.itt = tt * ts * ts * ts / 12.0, sec.j = 2 * I, sec.sa = A;
+    Model m = beam_line(n, L, sec);
+    test::fix(m, {0}, kDofX | kDofY | kDofZ | kDofRx | kDofRy | kDofRz);
+    const int c = test::add_curve(m, {0.0, 1e9}, {1.0, 1.0});
+    m.nodal_loads.push_back({n, 3, c, P, {}});
+    const double w1 = 1.8751040687119611 * 1.8751040687119611 * std::sqrt(kBE * I / (kBRho * A * L * L * L * L));
+    MassDamping d;
+    d.value = 2.0 * w1;  // as tests/test_solver_beam.cpp: near critical for the first mode, 12 periods
+    m.damping.push_back(d);
+    m.control.end_time = 12 * 2 * M_PI / w1;
+    Simulation sim(m);
+    ElementOutput out(sim);
+    ASSERT_EQ(out.beam_ids().size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(out.beam_ids()[0], 101);
+    const int np = elform == 1 ? 4 : 0;
+    EXPECT_EQ(out.beam_points(), std::vector<int>(n, np));
+    while (!sim.finished()) {
+      sim.step();
+      out.advance();
+    }
+    const EloutBeamSample s = out.sample_beams();
+    double worst_m = 0, worst_q = 0, worst_n = 0, worst_other = 0, worst_sig = 0;
+    const beam::Section rule = beam::rectangular_section(ts, tt, 2);
+    for (int e = 0; e < n; ++e) {
+      const double xc = L * (e + 0.5) / n;
+      const double* r = &s.resultants[6 * e];
+      // The +z load curves the strip up: the +t fibres shorten, M_s = int t sigma_rr dA = -P (L - x_c).
+      worst_m = std::max(worst_m, std::abs(r[3] + P * (L - xc)) / (P * L));
+      worst_q = std::max(worst_q, std::abs(std::abs(r[2]) - P) / P);
+      worst_n = std::max(worst_n, std::abs(r[0]) / P);
+      worst_other = std::max(worst_other, std::abs(r[1]) / P);
+      for (int k : {4, 5}) worst_other = std::max(worst_other, std::abs(r[k]) / (P * L));
+      for (int k = 0; k < 4 && elform == 1; ++k) {
+        const double sig = s.axial_stress[4 * e + k], want = r[3] * rule.z[k] / I;
+        worst_sig = std::max(worst_sig, std::abs(std::abs(sig) - P * (L - xc) * std::abs(rule.z[k]) / I) /
+                                            (P * L * tt / 2 / I));
+        EXPECT_EQ(sig < 0, want < 0) << "element " << e << " point " << k;  // M_s = int t sigma dA
+        EXPECT_EQ(s.plastic_strain[4 * e + k], 0.0);
+      }
+      if (elform == 2) {
+        EXPECT_TRUE(std::isnan(s.axial_stress[e]));  // P = 1 NaN column
+      }
+    }
+    const double root = std::abs(1.5 * s.resultants[3] - 0.5 * s.resultants[6 + 3]);
+    const double theta_tip = P * L * L / (2 * kBE * I);
+    std::printf("beam ELFORM %d: M_s vs -P(L-x_c) %.3g of PL; |Q_t| vs P %.3g; N / P %.3g (theta_tip %.3g); Q_s / P, "
+                "M_t, torque / PL %.3g; root moment %.6g vs PL %.6g; section stress %.3g of the root fibre stress\n",
+                elform, worst_m, worst_q, worst_n, theta_tip, worst_other, root, P * L, worst_sig);
+    // 1 % of the root moment / of P: the tolerances of tests/test_solver_beam.cpp's resultants of this
+    // settled cantilever (the one-point centre moment is exact for the linear moment field; residual
+    // vibration < 1e-4; lever-arm change of order (w/L)^2).
+    EXPECT_LT(worst_m, 0.01);
+    EXPECT_LT(worst_q, 0.01);
+    EXPECT_LT(worst_other, 0.01);
+    // N: the dead load's component P sin(theta_e) along the turned element, theta_e below the tip
+    // rotation P L^2 / (2 E I) = 8.9e-3.
+    EXPECT_LT(worst_n, theta_tip);
+    EXPECT_NEAR(root, P * L, 0.01 * P * L);
+    // The section stresses make that moment with the exact rule (2 x 2 Gauss integrates t^2 exactly).
+    EXPECT_LT(worst_sig, 0.01);
+  }
+}
+
+// Trusses (ELFORM 3, A = 2) pulled 1 % and held at rest: N = E A ln(lambda) in every element (the
+// truss integrates E d(ln l) on the initial area), no shear, moment or torque; no section points.
+// Axial mode omega = pi c / 2L = 81 /ms; mass damping 16 /ms (0.2 of critical), ramp 8 ms (100
+// periods), hold 2 ms: the residual motion is below e^-16 of its amplitude.
+TEST(Elout, TrussBarAxialForce) {
+  const double L = 100.0, A = 2.0, stretch = 0.01;
+  SectionBeam sec;
+  sec.id = 1, sec.elform = 3, sec.a = A;
+  Model m = beam_line(4, L, sec);
+  test::fix(m, {0}, kDofX);
+  for (int i = 0; i <= 4; ++i) test::fix(m, {i}, kDofY | kDofZ);
+  const int c = test::add_curve(m, {0.0, 8.0, 1e9}, {0.0, 1.0, 1.0});
+  PrescribedMotion pm;
+  pm.node = 4, pm.dof = 1, pm.kind = PrescribedMotion::Kind::displacement, pm.curve_index = c, pm.sf = stretch * L;
+  m.prescribed.push_back(pm);
+  MassDamping d;
+  d.value = 16.0;
+  m.damping.push_back(d);
+  m.control.end_time = 10.0;
+  Simulation sim(m);
+  ElementOutput out(sim);
+  EXPECT_EQ(out.beam_points(), std::vector<int>(4, 0));
+  while (!sim.finished()) sim.step(), out.advance();
+  const EloutBeamSample s = out.sample_beams();
+  const double N = kBE * A * std::log1p(stretch);
+  double worst = 0;
+  for (int e = 0; e < 4; ++e) {
+    worst = std::max(worst, std::abs(s.resultants[6 * e] - N) / N);
+    for (int k = 1; k < 6; ++k) EXPECT_EQ(s.resultants[6 * e + k], 0.0);
+    EXPECT_TRUE(std::isnan(s.axial_stress[e]));
+  }
+  std::printf("truss: N vs E A ln(lambda) = %.6g: %.3g\n", N, worst);
+  // At rest after the hold (residual < 1e-7); log increments sum to ln(lambda) exactly up to round-off.
+  EXPECT_LT(worst, 1e-6);
+}
+
+// The run loop writes /elout/beam: ids, points, resultants T x E x 6, axial_stress and plastic_strain
+// T x E x 1 (NaN: trusses have no section points); the last row's N as sample_beams gave it above.
+TEST(Elout, BeamHistoryFileLayout) {
+  SectionBeam sec;
+  sec.id = 1, sec.elform = 3, sec.a = 2.0;
+  Model m = beam_line(2, 100.0, sec);
+  test::fix(m, {0}, kDofX);
+  for (int i = 0; i <= 2; ++i) test::fix(m, {i}, kDofY | kDofZ);
+  const int c = test::add_curve(m, {0.0, 1.0, 1e9}, {0.0, 1.0, 1.0});
+  PrescribedMotion pm;
+  pm.node = 2, pm.dof = 1, pm.kind = PrescribedMotion::Kind::displacement, pm.curve_index = c, pm.sf = 1.0;
+  m.prescribed.push_back(pm);
+  m.control.end_time = 1.0;
+  m.output.elout_dt = 0.25;
+  const auto file = run_to(m, "elout_beam_layout", 1);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(test::read_dataset<int>(f, "/elout/beam/ids"), (std::vector<int>{101, 102}));
+  EXPECT_EQ(test::read_dataset<int>(f, "/elout/beam/points"), (std::vector<int>{0, 0}));
+  const auto t = test::read_dataset<double>(f, "/elout/beam/time");
+  const auto r = test::read_dataset<double>(f, "/elout/beam/resultants");
+  const auto a = test::read_dataset<double>(f, "/elout/beam/axial_stress");
+  H5Fclose(f);
+  ASSERT_EQ(t.size(), 5u);  // 0, 0.25, 0.5, 0.75, the end
+  ASSERT_EQ(r.size(), t.size() * 2 * 6);
+  ASSERT_EQ(a.size(), t.size() * 2);
+  EXPECT_EQ(r[0], 0.0);                  // t = 0: unloaded
+  EXPECT_GT(r[(4 * 2 + 1) * 6], 0.0);    // the end: element 102 in tension
+  for (double v : a) EXPECT_TRUE(std::isnan(v));
 }
 
 // A hex bar and a shell strip in one model, run by hbm's run loop. `big`: 48 x 9 x 9 hexes (3888
