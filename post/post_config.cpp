@@ -132,6 +132,7 @@ std::vector<std::string> channel_names(const std::string& criterion) {
   if (criterion == "nij") return {"fx", "fz", "my"};
   if (criterion == "bric") return {"wx", "wy", "wz"};
   if (criterion == "head_excursion") return {"head", "reference"};  // reference optional
+  if (criterion == "rmax") return {"reference"};                     // and the chest points, any names
   return {};
 }
 
@@ -216,6 +217,11 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
     if (!o.has("channels"))
       o.fail(o.at("channels"), fmt::format("missing ({} needs {})", c.criterion, fmt::join(names, ", ")));
     Obj ch(o.raw("channels"), o.at("channels"), file);
+    if (c.criterion == "rmax") {  // the chest points: every channel but the reference
+      for (const auto& [n, v] : o.raw("channels").items())
+        if (n != "reference") c.channels[n] = read_channel(ch.raw(n), ch.at(n), file);
+      if (c.channels.empty()) ch.fail(o.at("channels"), "rmax needs one or more chest points besides the reference");
+    }
     for (const auto& n : names) {
       if (!ch.has(n) && c.criterion == "head_excursion" && n == "reference") continue;  // the global origin
       if (!ch.has(n)) ch.fail(ch.at(n), "missing");
@@ -282,6 +288,12 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
   }
   if (c.criterion == "clip3ms" || c.criterion == "clip3ms_single") c.duration = o.num("duration", 0.003);
   if (c.criterion == "head_excursion") read_excursion(o, c);
+  if (c.criterion == "rmax") {  // each point's displacement relative to the reference, in its frame
+    const bool given = o.has("component");
+    read_excursion(o, c);
+    if (given && c.component != "resultant") o.fail(o.at("component"), "rmax is the resultant (leave component out)");
+    c.component = "resultant";
+  }
   o.finish();
   return c;
 }
@@ -290,7 +302,7 @@ CriterionConfig read_criterion(const json& j, const std::string& key, const fs::
 
 const std::vector<std::string>& known_criteria() {
   static const std::vector<std::string> k{"peak", "max", "min",  "hic15", "hic36", "clip3ms", "clip3ms_single",
-                                          "deflection", "vc", "nij", "bric", "head_excursion", "rib_strain"};
+                                          "deflection", "vc", "nij", "bric", "head_excursion", "rib_strain", "rmax"};
   return k;
 }
 

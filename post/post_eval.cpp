@@ -138,6 +138,27 @@ CriterionResult evaluate_one(const CriterionConfig& c, const RunRef& run, const 
     const auto [pu, pf] = report_unit(c, Quantity::length, true);
     value_si = evaluate_head_excursion(c, run, cfg.units, pf, r);
     q = Quantity::length, r.plot_unit = pu;
+  } else if (k == "rmax") {
+    // THOR-like Rmax (§7.4): the largest displacement of any chest point relative to the spine
+    // reference, in the reference's frame (head_excursion's resultant, point by point).
+    const auto [pu, pf] = report_unit(c, Quantity::length, true);
+    double best = -1;
+    for (const auto& [n, ch] : c.channels) {
+      if (n == "reference") continue;
+      CriterionConfig one = c;
+      one.channels = {{"head", ch}, {"reference", c.channels.at("reference")}};
+      one.key = fmt::format("{}.channels.{}", c.key, n);
+      CriterionResult part;
+      const double v = evaluate_head_excursion(one, run, cfg.units, pf, part);
+      r.extra.push_back({n, v / pf});
+      r.extra.push_back({fmt::format("t_{}", n), part.times.at(0)});
+      PlotCurve curve = std::move(part.curves.back());  // the resultant
+      curve.label = fmt::format("{}: {}", run.label, n);
+      r.curves.push_back(std::move(curve));
+      if (v > best) best = v, r.times = part.times;
+    }
+    value_si = best, q = Quantity::length, r.plot_unit = pu;
+    r.plot_quantity = "chest point displacement";
   } else if (k == "rib_strain") {
     // Per rib: the peak over time of the element quantity (default the largest principal strain,
     // largest over the points), largest over the rib's elements; the value is the largest rib peak.

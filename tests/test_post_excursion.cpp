@@ -248,6 +248,59 @@ double half_sine_hic(double A, double T, double w) {
   return std::pow(w, -1.5) * std::pow(2 * A * T / kPi, 2.5) * std::pow(std::sin(kPi * w / (2 * T)), 2.5);
 }
 
+// THOR-like Rmax (criterion rmax): two chest points moving relative to a spine rigid body that
+// travels and turns (as above); in the body's frame point "upper" moves 30 (t / 60) mm back and
+// point "lower" 40 sin(pi t / 60) mm sideways, so Rmax = 40 mm at 30 ms, from "lower". Tolerance
+// as above (the rotation interpolated entry by entry between /rbdout rows: 2e-5 mm of 100 mm).
+TEST(PostExcursion, RmaxIsTheLargestChestPointDisplacementInTheSpineFrame) {
+  const fs::path dir = temp_dir("rmax");
+  auto pos = [](double t) { return Vec3{2 * t, 50, 0}; };
+  auto rot = [](double t) { return rot_z(0.01 * t); };
+  auto upper = [](double t) { return Vec3{100 - 30 * (t / 60), 20, 0}; };
+  auto lower = [](double t) { return Vec3{100, -20 - 40 * std::sin(kPi * t / 60), 10}; };
+  auto world = [&](std::function<Vec3(double)> rel_of) {
+    return [=](double t) {
+      const Vec3 p = turn(rot(t), rel_of(t));
+      return Vec3{pos(t)[0] + p[0], pos(t)[1] + p[1], pos(t)[2] + p[2]};
+    };
+  };
+  write_run(dir, {{21, "", world(upper), nullptr}, {22, "", world(lower), nullptr}}, 0.05, 60, false, pos, rot, 0.1);
+  const std::string json = R"({"criteria": [
+    {"name": "rmax", "criterion": "rmax", "frame_from_reference": true,
+     "channels": {"reference": {"source": "rigid_body", "id": 7}, "upper": {"source": "node", "id": 21},
+                  "lower": {"source": "node", "id": 22}}}]})";
+  const auto r = evaluate(parse_post_config(json, dir / "post.json"), {{dir, "synthetic"}});
+  ASSERT_EQ(r.size(), 1u);
+  const CriterionResult& m = r[0];
+  std::printf("measured: Rmax %.9f mm at %.6f s (40 at 0.030); upper %.9f (30), lower %.9f (40)\n", m.value, m.times[0],
+              extra(m, "upper"), extra(m, "lower"));
+  EXPECT_EQ(m.unit, "mm");
+  EXPECT_NEAR(m.value, 40, 1e-4);
+  EXPECT_NEAR(m.times[0], 0.030, 1e-12);
+  EXPECT_NEAR(extra(m, "upper"), 30, 1e-4);
+  EXPECT_NEAR(extra(m, "t_upper"), 0.060, 1e-12);
+  EXPECT_NEAR(extra(m, "lower"), 40, 1e-4);
+  EXPECT_EQ(m.curves.size(), 2u);
+  // Bad input named by key.
+  EXPECT_EQ(error_of([&] {
+              parse_post_config(R"({"criteria": [{"criterion": "rmax", "channels": {"reference": {"source": "node", "id": 1}}}]})",
+                                "p.json");
+            }),
+            "p.json: criteria[0].channels: rmax needs one or more chest points besides the reference");
+  EXPECT_EQ(error_of([&] {
+              parse_post_config(R"({"criteria": [{"criterion": "rmax", "component": "forward",
+                "channels": {"reference": {"source": "node", "id": 1}, "p": {"source": "node", "id": 2}}}]})",
+                                "p.json");
+            }),
+            "p.json: criteria[0].component: rmax is the resultant (leave component out)");
+  EXPECT_EQ(error_of([&] {
+              parse_post_config(R"({"criteria": [{"criterion": "rmax", "channels": {"p": {"source": "node", "id": 2}}}]})",
+                                "p.json");
+            }),
+            "p.json: criteria[0].channels.reference: missing");
+  fs::remove_all(dir);
+}
+
 TEST(PostNamedPoints, DefaultCriteriaFromTheNamedNodesOfARun) {
   const fs::path dir = temp_dir("named");
   constexpr double g = 9.80665e-3;  // mm/ms²
