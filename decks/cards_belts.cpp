@@ -363,8 +363,8 @@ void read_pretensioner(Keyword& kw) {
   if (p.ptlcid <= 0 && !p.acts_on_spring()) c2.error(2, "PTLCID (pull-in, force or energy vs time curve) is required");
   p.lmtfrc = c2.real(3, 0.0);
   if (p.lmtfrc < 0.0) c2.error(3, "LMTFRC must not be negative");
-  if (p.lmtfrc != 0.0 && p.type != T::pull_in_limited && p.type != T::energy)
-    c2.error(3, "LMTFRC applies to SBPRTY 5 and 8 only");
+  if (p.lmtfrc != 0.0 && p.type != T::force && p.type != T::pull_in_limited && p.type != T::energy)
+    c2.error(3, "LMTFRC applies to SBPRTY 4, 5 and 8 here (LS-DYNA: types 4 to 8; 6 and 7 are not computed)");
   p.lmtpin = c2.real(4, 0.0);
   if (p.lmtpin < 0.0) c2.error(4, "LMTPIN must not be negative");
   if (p.lmtpin != 0.0 && p.acts_on_spring())

@@ -118,7 +118,7 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   }
   e = errors_of(d,
                 belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "1", "1"}) + cols({"1", "0.5", "9", "2.0"})));
-  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "lmtfrc", "SBPRTY 5 and 8 only")) << test::dump(e);
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "lmtfrc", "SBPRTY 4, 5 and 8 here")) << test::dump(e);
   // SBPRTY 2/3 name an *ELEMENT_DISCRETE spring: a retractor id that is no spring is refused.
   e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "3", "1"}) + cols({"1", "0.5"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbrid", "*ELEMENT_DISCRETE 1")) << test::dump(e);

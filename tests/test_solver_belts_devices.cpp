@@ -557,6 +557,37 @@ TEST(SeatbeltPretensioner, Type5StopsAtItsForceLimitThenLimitsTheLoad) {
   EXPECT_NEAR(paid, 11.0 / (1.0 + F / kS), 0.1);
 }
 
+TEST(SeatbeltPretensioner, Type4ForceCurveCappedByLmtfrcThenLimitsTheLoad) {
+  // SBPRTY 4 with LMTFRC (LS-DYNA: "optional limiting force for retractor types 4 through 8"):
+  // the force curve 0.1 t kN over 50 ms against the held belt; the spool holds the belt at
+  // min(F(t), LMTFRC = 2 kN), so the tension follows the curve to 20 ms and stays at 2 kN; after
+  // the curve's end the locked retractor pays out at 2 kN when the belt is pulled from 55 ms.
+  constexpr double F = 2.0;
+  RetractorRig r = limited_rig(BeltPretensioner::Type::force, {0.0, 50.0}, {0.0, 5.0}, F, 0.0, 55.0, 0.4);
+  r.m.control.end_time = 85.0;
+  Simulation sim(r.m);
+  double ramp = 0.0, capped = 0.0, spool = 0.0, mean = 0.0;
+  int n = 0;
+  while (!sim.finished()) {
+    sim.step();
+    const double t = sim.time(), T = force(sim, r.last_el);
+    if (t > 5.0 && t < 18.0) ramp = std::max(ramp, std::abs(T / (0.1 * t) - 1.0));  // on the curve
+    if (t > 25.0 && t < 50.0) capped = std::max(capped, std::abs(T / F - 1.0));     // at the cap
+    if (t > 62.0) spool = std::max(spool, std::abs(force(sim, r.first_el) / F - 1.0)), mean += T, ++n;
+  }
+  mean /= n;
+  std::printf("[ belts ] type 4 with LMTFRC: max |T/F(t) - 1| %.3g on the curve, %.3g at the cap; paying out: spool "
+              "%.3g, mean far-end tension %.5g kN\n",
+              ramp, capped, spool, mean);
+  // 1 %: the ramp rings the undamped belt by dF/dt times its transit time (0.1 kN/ms x 0.013 ms,
+  // 0.3 % of F at 5 ms), the cap's kink by the same; paying out as for type 5 (1e-9 at the spool,
+  // the far end's mean to 1 %).
+  EXPECT_LT(ramp, 0.01);
+  EXPECT_LT(capped, 0.01);
+  EXPECT_LT(spool, 1e-9);
+  EXPECT_NEAR(mean, F, 0.01 * F);
+}
+
 TEST(SeatbeltPretensioner, Type8PullsInItsEnergy) {
   // SBPRTY 8: E(t) = 0.05 kN mm (0.05 J) over 50 ms against the held 40 mm belt: the
   // work of the tension T(p) = S p / (40 - p) is W(p) = S (40 ln(40 / (40 - p)) - p).
