@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "decks/resolve.hpp"
+#include "elements/belt_curve.hpp"
 
 namespace hbm::deck {
 namespace {
@@ -240,9 +241,7 @@ void expand_2d_belts(Resolver& r) {
     double smax = 0.0;
     if (bm.load_curve >= 0) {
       const Curve& c = m.curves[static_cast<std::size_t>(bm.load_curve)];
-      for (std::size_t i = 1; i < c.x.size(); ++i)
-        if (c.x[i] > c.x[i - 1]) smax = std::max(smax, (c.y[i] - c.y[i - 1]) / (c.x[i] - c.x[i - 1]));
-      if (!c.x.empty() && c.x.front() > 0.0) smax = std::max(smax, c.y.front() / c.x.front());
+      smax = BeltCurve{c.x, c.y}.max_slope();  // the stiffness bound the 1D belt's step uses
     }
     // One fabric per part: its density depends on the part's belt width.
     Material fm;

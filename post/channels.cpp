@@ -11,6 +11,7 @@
 
 #include "post/cfc_filter.hpp"
 #include "post/h5_util.hpp"
+#include "solver/sym_eigen.hpp"
 #include "post/injury_criteria.hpp"
 
 namespace hbm::post {
@@ -170,25 +171,7 @@ std::vector<double> column(const std::vector<double>& data, const std::vector<hs
 }  // namespace
 
 std::array<double, 3> principal_values(const double* s) {
-  // Closed form of a symmetric 3x3 (Smith 1961): A = qI + pB, eigenvalues q + 2p cos(phi + 2k pi/3).
-  const double xx = s[0], yy = s[1], zz = s[2], xy = s[3], yz = s[4], zx = s[5];
-  const double p1 = xy * xy + yz * yz + zx * zx;
-  std::array<double, 3> e{xx, yy, zz};
-  if (p1 > 0.0) {
-    const double q = (xx + yy + zz) / 3.0;
-    const double p2 = (xx - q) * (xx - q) + (yy - q) * (yy - q) + (zz - q) * (zz - q) + 2.0 * p1;
-    const double p = std::sqrt(p2 / 6.0);
-    const double bxx = (xx - q) / p, byy = (yy - q) / p, bzz = (zz - q) / p, bxy = xy / p, byz = yz / p, bzx = zx / p;
-    const double detb = bxx * (byy * bzz - byz * byz) - bxy * (bxy * bzz - byz * bzx) + bzx * (bxy * byz - byy * bzx);
-    const double r = std::clamp(0.5 * detb, -1.0, 1.0);
-    const double phi = std::acos(r) / 3.0;
-    constexpr double kTwoPiThirds = 2.0943951023931954923;
-    e[2] = q + 2.0 * p * std::cos(phi);
-    e[0] = q + 2.0 * p * std::cos(phi + kTwoPiThirds);
-    e[1] = 3.0 * q - e[0] - e[2];
-  }
-  std::sort(e.begin(), e.end());
-  return e;
+  return sym_eigenvalues(Sym6{s[0], s[1], s[2], s[3], s[4], s[5]});  // solver/sym_eigen.hpp: the one implementation
 }
 
 namespace {
