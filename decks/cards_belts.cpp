@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "decks/card.hpp"
 #include "decks/registry.hpp"
 
@@ -153,8 +156,19 @@ void read_slipring(Keyword& kw) {
   if (s.element1_id <= 0) c.error(1, "SBID1 (the first belt element) is required");
   if (s.element2_id <= 0) c.error(2, "SBID2 (the second belt element) is required");
   if (s.element1_id > 0 && s.element1_id == s.element2_id) c.error(2, "SBID2 must differ from SBID1");
-  s.fc = c.real(3, 0.0);
-  if (s.fc < 0.0) c.error(3, "FC < 0 (a friction curve vs time) is not supported; give the coefficient (>= 0)");
+  // FC, FCS < 0: |FC|, |FCS| name a curve of the (dynamic, static) coefficient vs time.
+  const auto coefficient = [&](std::size_t k, double& value, int& curve_id) {
+    value = c.real(k, 0.0);
+    if (value >= 0.0) return;
+    const double id = std::round(-value);
+    value = 0.0;
+    if (std::abs(-c.real(k, 0.0) - id) > 1e-6 * std::max(1.0, id) || id > 2e9)
+      return c.error(k, fmt::format("{} < 0 names a curve (coefficient vs time) by -{}; {:g} is not an integer id",
+                                    k == 3 ? "FC" : "FCS", k == 3 ? "FC" : "FCS", c.real(k, 0.0)));
+    // An include's curve id offset, as for the other curve fields.
+    curve_id = static_cast<int>(id) + static_cast<int>(ctx.offset(IdKind::curve));
+  };
+  coefficient(3, s.fc, s.fc_curve_id);
   s.node_id = c.id(4, IdKind::node);
   if (s.node_id == 0) c.error(4, "SBRNID (the slipring node) is required");
   if (s.node_id < 0)
@@ -162,23 +176,28 @@ void read_slipring(Keyword& kw) {
             "a negative SBRNID (node set of a 2D belt slipring) is not supported: 2D belts pass sliprings and "
             "retractors as 1D elements here (join them, docs/theory/seatbelts.md)");
   s.ltime = c.real(5, 1e20);
-  s.fcs = c.real(6, 0.0);
-  if (s.fcs < 0.0)
-    c.error(6, "FCS < 0 (a static friction curve vs time) is not supported; give the coefficient (>= 0)");
+  coefficient(6, s.fcs, s.fcs_curve_id);
   const int onid = c.integer(7, 0);
   if (onid != 0) {
     const auto l2 = kw.block.next_card();
     if (!l2) return kw.missing_card("K FUNCID DIRECT DC", l->number);
     const Card c2(kw, *l2, kRing2);
-    if (c2.real(0, 0.0) != 0.0) c2.error(0, "K (orientation-dependent friction) is not computed; leave it blank");
-    if (c2.integer(1, 0) != 0) c2.error(1, "FUNCID (friction vs orientation angle) is not computed; leave it blank");
+    if (c2.real(0, 0.0) != 0.0)
+      c2.error(0,
+               "K (orientation-dependent friction) is not computed (the formula it enters is not given by the "
+               "sources hbm follows); leave it blank");
+    if (c2.integer(1, 0) != 0)
+      c2.error(1,
+               "FUNCID (friction vs orientation angle) is not computed (the formula it enters is not given by the "
+               "sources hbm follows); leave it blank");
     s.direct = c2.integer(2, 0);
     if (s.direct != 0 && s.direct != 12 && s.direct != 21)
       c2.error(2, fmt::format("DIRECT {} is not known (0 both ways, 12 only 1 to 2, 21 only 2 to 1)", s.direct));
     s.dc = c2.real(3, 0.0);
     if (s.dc < 0.0) c2.error(3, "DC (static-to-dynamic decay constant) must not be negative");
-    if (c2.integer(5, 0) != 0) c2.error(5, "LCNFFD (dynamic friction vs normal force) is not computed; leave it blank");
-    if (c2.integer(6, 0) != 0) c2.error(6, "LCNFFS (static friction vs normal force) is not computed; leave it blank");
+    s.lcnffd = c2.id(5, IdKind::curve), s.lcnffs = c2.id(6, IdKind::curve);
+    if (s.lcnffd < 0) c2.error(5, "LCNFFD must be 0 or a curve id (coefficient increment vs normal force)");
+    if (s.lcnffs < 0) c2.error(6, "LCNFFS must be 0 or a curve id (coefficient increment vs normal force)");
   }
   ctx.model.belts.sliprings.push_back(s);
   kw.reject_extra_rows();
@@ -210,7 +229,10 @@ void read_retractor(Keyword& kw) {
     rt.sensor_ids[k] = c.integer(3 + k, 0);
     if (rt.sensor_ids[k] < 0) c.error(3 + k, "a sensor id must not be negative");
   }
-  if (c.integer(7, 0) != 0) c.error(7, "DSID (the sensor that unlocks the retractor) is not supported");
+  if (c.integer(7, 0) != 0)
+    c.error(7,
+            "DSID (the sensor that deactivates the retractor) is not supported: its behaviour is described only in "
+            "the manual's remarks, which hbm's sources do not have");
   const auto l2 = kw.block.next_card();
   if (!l2) return kw.missing_card("TDEL PULL LLCID", l->number);
   const Card c2(kw, *l2, kRet2);
@@ -224,8 +246,13 @@ void read_retractor(Keyword& kw) {
   if (rt.ulcid < 0) c2.error(3, "ULCID must be 0 (unload along LLCID) or a curve id");
   rt.lfed = c2.real(4, 0.0);
   if (rt.lfed < 0.0) c2.error(4, "LFED must not be negative");
-  if (c2.integer(5, 0) != 0) c2.error(5, "LCFL (force-limited load curve) is not supported");
-  if (c2.integer(6, 0) != 0) c2.error(6, "FLOPT (force-limit option) other than 0 is not supported");
+  rt.lcfl = c2.id(5, IdKind::curve);
+  if (rt.lcfl < 0) c2.error(5, "LCFL must be 0 or a curve id (points: *SENSOR_SWITCH id, force limit)");
+  rt.flopt = c2.integer(6, 0);
+  if (rt.flopt < 0 || rt.flopt > 2)
+    c2.error(6, fmt::format("FLOPT {} is not known (0 switches in sequence, 1 the most recently fired, 2 the least "
+                            "force of the fired)",
+                            rt.flopt));
   ctx.model.belts.retractors.push_back(rt);
   kw.reject_extra_rows();
 }
@@ -343,7 +370,8 @@ void read_pretensioner(Keyword& kw) {
     default:
       c.error(1,
               fmt::format("SBPRTY {} is not computed (1, 2, 3, 4, 5 and 8 are; 6 and 7, the combined and independent "
-                          "retractor types, and 9, the energy buckle/anchor type, are not)",
+                          "retractor types, and 9, the energy buckle/anchor type, are not: their behaviour is "
+                          "described only in the manual's remarks, which hbm's sources do not have)",
                           type));
   }
   for (int k = 0; k < 4; ++k) {

@@ -70,6 +70,35 @@ int curve(Resolver& r, int id, SourceLoc loc, const char* kw, const char* field,
   return -1;
 }
 
+/// LCFL: the load limiter's points (abscissa a *SENSOR_SWITCH id, ordinate its force limit).
+void load_limiter(Resolver& r, BeltRetractor& rt) {
+  const int k = r.curves_tables.find(rt.lcfl);
+  if (k >= 0 && static_cast<std::size_t>(k) < r.m.curves.size() && r.m.curves[static_cast<std::size_t>(k)].function >= 0)
+    return r.error(rt.loc, kRet, "lcfl",
+                   fmt::format("curve {} is a *DEFINE_CURVE_FUNCTION: an LCFL function of switches (SENSORD) is not "
+                               "supported; give a *DEFINE_CURVE of (switch id, force limit) points",
+                               rt.lcfl));
+  const int c = curve(r, rt.lcfl, rt.loc, kRet, "lcfl", false);
+  if (c < 0) return;
+  const Curve& lc = r.m.curves[static_cast<std::size_t>(c)];
+  const auto& sw = r.m.functions.switches;
+  for (std::size_t i = 0; i < lc.x.size(); ++i) {
+    const long id = std::lround(lc.x[i]);
+    if (std::abs(lc.x[i] - static_cast<double>(id)) > 1e-6 * std::max(1.0, std::abs(lc.x[i])))
+      return r.error(rt.loc, kRet, "lcfl",
+                     fmt::format("curve {} point {}: abscissa {:g} is not a *SENSOR_SWITCH id (an integer)", lc.id,
+                                 i + 1, lc.x[i]));
+    const int w = index_of(sw, static_cast<int>(id));
+    if (w < 0)
+      return r.error(rt.loc, kRet, "lcfl",
+                     fmt::format("curve {} point {}: *SENSOR_SWITCH {} is not defined", lc.id, i + 1, id));
+    if (!(lc.y[i] > 0.0))
+      return r.error(rt.loc, kRet, "lcfl",
+                     fmt::format("curve {} point {}: the force limit {:g} must be > 0", lc.id, i + 1, lc.y[i]));
+    rt.limit_switches.push_back(w), rt.limit_forces.push_back(lc.y[i]);
+  }
+}
+
 /// Checks a force curve: it starts at abscissa <= 0 and its force never decreases (the
 /// slipring and retractor solves need a monotonic characteristic).
 void check_monotonic(Resolver& r, int k, SourceLoc loc, const char* kw, const char* field) {
@@ -406,6 +435,7 @@ void resolve_belts(Resolver& r) {
     check_monotonic(r, rt.unload_curve, rt.loc, kRet, "ulcid");
     if (rt.lfed > 0.0 && rt.element >= 0 && rt.node >= 0)
       rt.stored = stored_chain(b, r.m.coordinates, rt.node, rt.element);
+    if (rt.lcfl > 0) load_limiter(r, rt);
   }
   // A zero-length element must be stored on a retractor's spool (a chain from its node, LFED > 0).
   for (const int k : zero_length) {
@@ -432,6 +462,18 @@ void resolve_belts(Resolver& r) {
     if (s.element2 >= 0 && s.node >= 0 && !has_node(s.element2, s.node))
       r.error(s.loc, kRing, "sbid2",
               fmt::format("belt element {} does not have the slipring node {}", s.element2_id, s.node_id));
+    if (s.fc_curve_id > 0) s.fc_curve = curve(r, s.fc_curve_id, s.loc, kRing, "fc", false);
+    if (s.fcs_curve_id > 0) s.fcs_curve = curve(r, s.fcs_curve_id, s.loc, kRing, "fcs", false);
+    s.nffd_curve = curve(r, s.lcnffd, s.loc, kRing, "lcnffd", true);
+    s.nffs_curve = curve(r, s.lcnffs, s.loc, kRing, "lcnffs", true);
+    for (const auto& [k, field] : {std::pair{s.fc_curve, "fc"}, std::pair{s.fcs_curve, "fcs"}})
+      if (k >= 0)
+        for (const double y : r.m.curves[static_cast<std::size_t>(k)].y)
+          if (y < 0.0) {
+            r.error(s.loc, kRing, field,
+                    fmt::format("curve {} has a negative friction coefficient", r.m.curves[static_cast<std::size_t>(k)].id));
+            break;
+          }
   }
   // Pretensioners.
   for (std::size_t i = 0; i < b.pretensioners.size(); ++i) {

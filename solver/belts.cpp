@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/sensor_switches.hpp"
 #include "solver/simulation.hpp"
 
 namespace hbm {
@@ -50,8 +51,13 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
   nodes_ = mb.elements.nodes;
   const auto ref = [&](int el, int node) { return ref_of(el, node); };
   for (const BeltSensor& s : mb.sensors) sensors_.push_back({s});
+  const auto curve_or_none = [&](int k) { return k >= 0 ? m.curves[static_cast<std::size_t>(k)] : Curve{}; };
   for (const BeltSlipring& s : mb.sliprings) {
-    rings_.push_back({s, ref(s.element1, s.node), ref(s.element2, s.node)});
+    Ring ring;
+    ring.def = s, ring.a = ref(s.element1, s.node), ring.b = ref(s.element2, s.node);
+    ring.fc = curve_or_none(s.fc_curve), ring.fcs = curve_or_none(s.fcs_curve);
+    ring.nffd = curve_or_none(s.nffd_curve), ring.nffs = curve_or_none(s.nffs_curve);
+    rings_.push_back(std::move(ring));
     slipring_ids_.push_back(s.id);
   }
   for (const BeltRetractor& r : mb.retractors) {
@@ -59,6 +65,7 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
     rt.def = r, rt.el = ref(r.element, r.node);
     rt.load = belt_curve(m, r.load_curve), rt.unload = belt_curve(m, r.unload_curve);
     rt.stored = r.stored;
+    rt.lcfl_taken.assign(r.limit_switches.size(), -1.0);
     // No sensor: locked from the start (the force follows LLCID from t = 0).
     if (r.sensors.empty()) rt.locked = true, rt.lock_time = 0.0;
     retractors_.push_back(std::move(rt));
@@ -191,6 +198,28 @@ void Belts::update_pretensioners(double time) {
 }
 
 void Belts::update_retractor(Retractor& r, double time, double dt, double* x, double* v) {
+  // LCFL: the active load limit from the switches of its points (docs/theory/seatbelts.md, "Load limiter").
+  const std::vector<int>& sw = r.def.limit_switches;
+  if (!sw.empty() && switches_) {
+    const std::vector<double>& F = r.def.limit_forces;
+    const auto fired = [&](std::size_t i) { return switches_->fired(sw[i]); };
+    if (r.def.flopt == 0) {
+      // In the points' order: each point's switch is checked once the one before it has set the limit.
+      while (r.lcfl_next < sw.size() && fired(r.lcfl_next)) r.lcfl_limit = F[r.lcfl_next++];
+    } else {
+      double latest = -1.0;
+      for (std::size_t i = 0; i < sw.size(); ++i) {
+        if (r.lcfl_taken[i] < 0.0 && fired(i)) r.lcfl_taken[i] = switches_->fire_time(sw[i]);
+        if (r.lcfl_taken[i] < 0.0) continue;
+        if (r.def.flopt == 2)  // the least force of the fired switches
+          r.lcfl_limit = r.lcfl_limit > 0.0 ? std::min(r.lcfl_limit, F[i]) : F[i];
+        else if (r.lcfl_taken[i] > latest || (r.lcfl_taken[i] == latest && F[i] < r.lcfl_limit))
+          latest = r.lcfl_taken[i], r.lcfl_limit = F[i];  // FLOPT 1: the most recently fired (a tie: the lesser force)
+      }
+    }
+  }
+  // The belt force cap of the cycle: LMTFRC after a type 5/8 pretensioner, the LCFL limit; the lesser of those set.
+  const auto cap_of = [](double a, double b) { return a > 0.0 && b > 0.0 ? std::min(a, b) : std::max(a, b); };
   SeatbeltBlock& b = *r.el.block;
   const int e = r.el.local;
   const double l = length(r.el, x), l0 = b.unstretched(e);
@@ -219,8 +248,8 @@ void Belts::update_retractor(Retractor& r, double time, double dt, double* x, do
       const double dE = p.curve(tau) - p.work, T0 = T(0.0);
       d = dE > 0.0 ? -root_down([&](double q) { return dE - 0.5 * (T0 + T(-q)) * q; }, 0.0, std::max(0.0, -lo)) : 0.0;
     }
-    if (p.def.lmtfrc > 0.0)  // types 5, 8: the spool cannot pull the belt above LMTFRC
-      d = std::max(d, root_down([&](double q) { return T(q) - p.def.lmtfrc; }, lo, hi));
+    if (const double cap = cap_of(p.def.lmtfrc, r.lcfl_limit); cap > 0.0)  // LMTFRC (4, 5, 8), LCFL: the spool cannot
+      d = std::max(d, root_down([&](double q) { return T(q) - cap; }, lo, hi));  // pull the belt above its cap
     d = std::max(d, lo);
     if (ty == Type::energy) p.work += 0.5 * (T(0.0) + T(d)) * -d;
     p.pulled -= d;
@@ -243,17 +272,19 @@ void Belts::update_retractor(Retractor& r, double time, double dt, double* x, do
     if (!r.locked) {
       solved = true;
       // Unlocked: pay out or reel in at the force of the loading curve's first point.
-      const double F0 = r.load.y.empty() ? 0.0 : std::max(r.load.y.front(), 0.0);
+      const double cap = r.lcfl_limit;  // an LCFL limit below the rewind force holds it
+      const double F0 = std::min(r.load.y.empty() ? 0.0 : std::max(r.load.y.front(), 0.0), cap > 0.0 ? cap : 1e300);
       d = root_down([&](double s) { return T(s) - F0; }, lmin - l0, std::max(l - l0, lmin - l0));
     }
   }
   if (!solved) {
     // Locked: force vs pull-out since locking; unloading along ULCID shifted to meet LLCID at the largest pull-out.
     const double p0 = r.pullout - r.lock_pullout;
+    const double cap = cap_of(r.force_limit, r.lcfl_limit);
     const auto G = [&](double s) {
       const double p = p0 + s;
       const double g = r.unload.empty() || p >= r.p_max ? r.load(p) : std::min(r.unload(p - r.shift), r.load(r.p_max));
-      return r.force_limit > 0.0 ? std::min(g, r.force_limit) : g;  // LMTFRC: a load limiter after pretensioning
+      return cap > 0.0 ? std::min(g, cap) : g;  // LMTFRC after pretensioning, LCFL: load limiters
     };
     const double floor = r.unload.empty() ? 0.0 : r.shift + std::max(0.0, r.unload.x.front());
     const double lo = std::max(lmin - l0, floor - p0);
@@ -374,9 +405,30 @@ void Belts::update_ring(Ring& s, double time, double dt, double* x, double* v) {
   if (!(nu > 0.0) || !(nw > 0.0)) return;
   const double c = std::clamp((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / (nu * nw), -1.0, 1.0);
   const double beta = std::numbers::pi - std::acos(c);
+  // LCNFFD, LCNFFS: the normal force on the ring, Fn = T1 u1.n + T2 u2.n with n = (u1 + u2) / |u1 + u2|
+  // the mean of the unit vectors along the two elements from the ring (= (T1 + T2) sin(beta / 2)); from the
+  // tensions before this cycle's slip.
+  double Fn = 0.0;
+  if (!s.nffd.x.empty() || !s.nffs.x.empty()) {
+    double n[3];
+    for (int k = 0; k < 3; ++k) n[k] = u[k] / nu + w[k] / nw;
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (nn > 1e-12)
+      Fn = (T1 * (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]) / nu + T2 * (w[0] * n[0] + w[1] * n[1] + w[2] * n[2]) / nw) / nn;
+  }
+  // The coefficients of the cycle: FC (or its curve at t) + f_LCNFFD(Fn); FCS (or its curve) + f_LCNFFS(Fn),
+  // where no static coefficient is given (FCS 0) the dynamic one, with f_LCNFFS(Fn) in place of f_LCNFFD(Fn)
+  // if LCNFFS is given. Never below 0.
+  const double fc = s.fc.x.empty() ? d.fc : s.fc(time);
+  const double mu_d0 = std::max(0.0, fc + (s.nffd.x.empty() ? 0.0 : s.nffd(Fn)));
+  const bool has_static = !s.fcs.x.empty() || d.fcs > 0.0;
+  const double mu_s = has_static ? std::max(0.0, (s.fcs.x.empty() ? d.fcs : s.fcs(time)) + (s.nffs.x.empty() ? 0.0 : s.nffs(Fn)))
+                      : s.nffs.x.empty() ? mu_d0
+                                         : std::max(0.0, fc + s.nffs(Fn));
+  // DC: the dynamic coefficient decays from the static one with the slip rate.
+  const double mu_d = d.dc > 0.0 ? mu_d0 + (mu_s - mu_d0) * std::exp(-d.dc * std::abs(rate)) : mu_d0;
+  s.mu_d = mu_d, s.mu_s = mu_s, s.normal = Fn;
   // Coulomb (capstan) friction, Euler-Eytelwein: slipping needs T_tight >= exp(mu beta) T_slack.
-  const double mu_s = d.fcs > 0.0 ? d.fcs : d.fc;
-  const double mu_d = d.dc > 0.0 ? d.fc + (d.fcs - d.fc) * std::exp(-d.dc * std::abs(rate)) : d.fc;
   const double Hs = std::exp(mu_s * beta), Hd = std::exp(mu_d * beta);
   const double lmin1 = std::max(b1.lmin(), 1e-6 * l01), lmin2 = std::max(b2.lmin(), 1e-6 * l02);
   double delta = 0.0;  // unstretched length from strand 1 to strand 2

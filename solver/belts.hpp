@@ -20,6 +20,8 @@
 
 namespace hbm {
 
+class SensorSwitches;
+
 class Belts {
  public:
   /// `solids`, `rigid` (a rigid body's nodes, may be null) and the model's SPCs
@@ -28,6 +30,8 @@ class Belts {
   void setup(const Model& m, const std::vector<std::unique_ptr<StructuralBlock>>& blocks,
              const std::vector<const ElementBlock*>& solids, const std::uint8_t* rigid, const double* mass);
   bool empty() const { return elements_.empty() && pretensioners_.empty() && sensors_.empty(); }
+  /// The *SENSOR_SWITCH states the retractors' load limiters (LCFL) read (null: no switch fires).
+  void bind_switches(const SensorSwitches* s) { switches_ = s; }
   /// At t^{n+1}: x^{n+1}, v^{n+1/2} (a node passing a slipring moves to the
   /// other strand), a^n (null on the initial pass), the step just taken.
   void update(double time, double dt, double* x, double* v, const double* accel);
@@ -44,6 +48,12 @@ class Belts {
   bool retractor_locked(int r) const { return retractors_[r].locked; }
   double retractor_lock_time(int r) const { return retractors_[r].lock_time; }
   double slipring_slip(int s) const { return rings_[s].slip; }
+  /// The last cycle's dynamic and static coefficients and normal force Fn (LCNFFD / LCNFFS) of slipring s.
+  double slipring_mu_dynamic(int s) const { return rings_[s].mu_d; }
+  double slipring_mu_static(int s) const { return rings_[s].mu_s; }
+  double slipring_normal_force(int s) const { return rings_[s].normal; }
+  /// The active LCFL load limit of retractor r (0: none).
+  double retractor_load_limit(int r) const { return retractors_[r].lcfl_limit; }
   /// Elements fed off retractor r's spool and not wound back (LFED).
   int retractor_fed(int r) const { return static_cast<int>(retractors_[r].fed.size()); }
   /// Elements passed through slipring s so far.
@@ -73,6 +83,9 @@ class Belts {
     double rate = 0.0;  ///< slip rate of the last cycle
     int passes = 0;     ///< elements passed through the ring
     bool noted = false;
+    Curve fc, fcs;      ///< FC, FCS < 0: the coefficients vs time (empty: the constants)
+    Curve nffd, nffs;   ///< LCNFFD, LCNFFS: the coefficient increments vs normal force (empty: none)
+    double mu_d = 0.0, mu_s = 0.0, normal = 0.0;  ///< the last cycle's coefficients and normal force
   };
   struct Retractor {
     BeltRetractor def;
@@ -90,6 +103,9 @@ class Belts {
     std::vector<int> stored;   ///< LFED: elements still on the spool, next to come out first (model indices)
     std::vector<int> fed;      ///< elements fed off the spool before the present one, last fed last
     int pretensioner = -1;    ///< acting pretensioner (index), -1: none
+    double lcfl_limit = 0.0;  ///< LCFL: the active load limit (0: none yet)
+    std::size_t lcfl_next = 0;           ///< FLOPT 0: the next LCFL point to check
+    std::vector<double> lcfl_taken;      ///< FLOPT 1, 2: per LCFL point, the fire time of its switch once taken (-1: not yet)
   };
   struct Pretensioner {
     BeltPretensioner def;
@@ -135,6 +151,7 @@ class Belts {
   std::unordered_map<int, bool> pinned_;  ///< belt nodes that cannot pass a ring (other elements, prescribed, rigid, devices)
   std::unordered_map<int, std::uint8_t> spc_;  ///< SPC DOF bits of belt nodes (a pass must not move a held DOF)
   const double* mass_ = nullptr;
+  const SensorSwitches* switches_ = nullptr;
   std::vector<std::string> notes_;
 };
 

@@ -37,6 +37,7 @@ void FunctionRuntime::setup(const Model& m, const std::vector<const StructuralBl
       throw SetupError(fmt::format("{}: *SENSOR_DEFINE_ELEMENT {}: the discrete element has no force (it is not "
                                    "computed: rigid or not built)",
                                    m.where(s.loc), s.id));
+  switches_.setup(mf.switches);
   ctx_.curve = &FunctionRuntime::curve_cb;
   ctx_.curve_user = this;
   ctx_.call = &FunctionRuntime::call_cb;
@@ -129,6 +130,7 @@ void FunctionRuntime::update(const FunctionInputs& in) {
     fn::commit(mf.curve_functions[k].program, cf_states_[k], in.time);
   for (std::size_t k = 0; k < mf.functions.size(); ++k)
     if (mf.functions[k].kind == Function::Kind::code) fn::commit(mf.functions[k].program, fn_states_[k], in.time);
+  switches_.update(in.time, sensors_);
 }
 
 }  // namespace hbm

@@ -3,13 +3,15 @@
 // "Wiring into the solver"): once per cycle, at t^{n+1} before the element
 // pass, the sensors (*SENSOR_DEFINE_*) in their dependency order, then the
 // curve functions (*DEFINE_CURVE_FUNCTION) in theirs, then one commit of every
-// program state (DELAY samples, PIDCTL integrals, persistent locals).
+// program state (DELAY samples, PIDCTL integrals, persistent locals), then the
+// switches (*SENSOR_SWITCH, solver/sensor_switches.hpp) on the sensors' values.
 // Consumers read a curve function's value of the cycle through value_slot().
 
 #include <vector>
 
 #include "functions/evaluator.hpp"
 #include "solver/model.hpp"
+#include "solver/sensor_switches.hpp"
 
 namespace hbm {
 
@@ -48,6 +50,8 @@ class FunctionRuntime {
   const std::vector<double>& sensors() const { return sensors_; }
   /// Curve function values by ModelFunctions::curve_functions index.
   const std::vector<double>& curve_function_values() const { return cf_values_; }
+  /// *SENSOR_SWITCH states (ModelFunctions::switches index), updated after the sensors.
+  const SensorSwitches& switches() const { return switches_; }
 
  private:
   static double curve_cb(const void* user, int index, double x);
@@ -62,6 +66,7 @@ class FunctionRuntime {
   /// FORCE sensors: per Model::discretes index, the block and its local index (null: none).
   std::vector<std::pair<const StructuralBlock*, int>> discrete_at_;
   fn::EvalContext ctx_;
+  SensorSwitches switches_;
 };
 
 }  // namespace hbm

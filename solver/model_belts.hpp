@@ -93,6 +93,12 @@ struct BeltRetractor {
   double lfed = 0.0;                 ///< fed length: each stored element comes off the spool with this length
   std::vector<int> stored;           ///< LFED > 0: the zero-length belt elements chained from the retractor node
                                      ///< (stored on the spool), in feed order, into ModelBelts::elements (resolved)
+  /// LCFL: the adaptive multi-level load limiter, a curve of points (*SENSOR_SWITCH id, force
+  /// limit); FLOPT: 0 the points' switches in sequence, 1 the most recently fired switch, 2 the
+  /// least force of the fired switches (docs/theory/seatbelts.md, "Load limiter").
+  int lcfl = 0, flopt = 0;           ///< as read (0: no limiter)
+  std::vector<int> limit_switches;   ///< per LCFL point: into ModelFunctions::switches (resolved)
+  std::vector<double> limit_forces;  ///< per LCFL point: the force limit (resolved)
   SourceLoc loc;
 };
 
@@ -101,7 +107,11 @@ struct BeltSlipring {
   int id = 0;
   int element1_id = 0, element2_id = 0, element1 = -1, element2 = -1;  ///< SBID1, SBID2
   int node_id = 0, node = -1;  ///< SBRNID, the ring node (shared by the two elements)
-  double fc = 0.0, fcs = 0.0;  ///< dynamic and static Coulomb coefficients
+  double fc = 0.0, fcs = 0.0;  ///< dynamic and static Coulomb coefficients (0 when given by a curve)
+  int fc_curve_id = 0, fcs_curve_id = 0;  ///< FC, FCS < 0: |FC|, |FCS|, curves of the coefficient vs time (as read)
+  int fc_curve = -1, fcs_curve = -1;      ///< into Model::curves (resolved; -1: the constant)
+  int lcnffd = 0, lcnffs = 0;             ///< card 2: coefficient increments vs normal force (as read; 0: none)
+  int nffd_curve = -1, nffs_curve = -1;   ///< into Model::curves (resolved; -1: none)
   double ltime = 1e20;         ///< lock-up time
   double dc = 0.0;             ///< decay constant between static and dynamic friction (card 2)
   int direct = 0;              ///< 0 both ways, 12 only 1 -> 2, 21 only 2 -> 1 (card 2)

@@ -503,6 +503,7 @@ void Simulation::setup_devices() {
   std::vector<const ElementBlock*> solids;
   for (const auto& b : blocks_) solids.push_back(b.get());
   belts_.setup(model_, structural_, solids, rigid_.node_mask(), mass_.data());
+  belts_.bind_switches(&functions_.switches());  // the retractors' load limiters (LCFL)
 }
 
 // At t^{n+1}, before the element pass: x^{n+1}, v^{n+1/2}, a^n; contact and

@@ -190,6 +190,90 @@ TEST(DeckBelts, BadValuesAndIdsNameTheField) {
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SENSOR", "sbstyp", "SBSTYP 7")) << test::dump(e);
 }
 
+TEST(DeckBelts, SlipringFrictionCurves) {
+  // FC -9, FCS -7: curves 9 and 7 of the coefficients vs time; card 2 LCNFFD 8, LCNFFS 9.
+  TempDir d;
+  const Model m = read_text(
+      d, belt_deck("", "", cols({"1", "2", "3", "-9", "3", "", "-7", "4"}) + cols({"", "", "", "", "", "8", "9"})));
+  ASSERT_EQ(m.belts.sliprings.size(), 1u);
+  const BeltSlipring& s = m.belts.sliprings[0];
+  EXPECT_EQ(s.fc, 0.0);
+  EXPECT_EQ(s.fcs, 0.0);
+  ASSERT_GE(s.fc_curve, 0);
+  ASSERT_GE(s.fcs_curve, 0);
+  ASSERT_GE(s.nffd_curve, 0);
+  ASSERT_GE(s.nffs_curve, 0);
+  EXPECT_EQ(m.curves[s.fc_curve].id, 9);
+  EXPECT_EQ(m.curves[s.fcs_curve].id, 7);
+  EXPECT_EQ(m.curves[s.nffd_curve].id, 8);
+  EXPECT_EQ(m.curves[s.nffs_curve].id, 9);
+  // Undefined curves name their field.
+  auto e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "-77", "3", "", "-78"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "fc", "curve 77 is not defined")) << test::dump(e);
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "fcs", "curve 78 is not defined")) << test::dump(e);
+  e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "3", "", "", "4"}) + cols({"", "", "", "", "", "79", "80"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "lcnffd", "curve 79 is not defined")) << test::dump(e);
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "lcnffs", "curve 80 is not defined")) << test::dump(e);
+  // A negative FC that is no integer id; a friction curve going negative.
+  e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "-9.5", "3"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "fc", "not an integer id")) << test::dump(e);
+  e = errors_of(d, belt_deck(curve(21, {{"0.0", "0.3"}, {"1.0", "-0.1"}}), "", cols({"1", "2", "3", "-21", "3"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "fc", "negative friction coefficient")) << test::dump(e);
+}
+
+/// A sensor on node 4 and switches 100 and 200 on it; retractor 2 (node 4, element 3) with card 2 `card2`.
+std::string limiter(const std::string& card2, const std::string& more = "") {
+  return "*SENSOR_DEFINE_NODE\n" + cols({"1", "4", "", "", "", "COORD"}) + "*SENSOR_SWITCH\n" +
+         cols({"100", "", "1", "GT", "25.0"}) + cols({"200", "", "1", "GT", "30.0"}) +
+         curve(20, {{"100", "4.0"}, {"200", "3.0"}}) + "*ELEMENT_SEATBELT_RETRACTOR\n" + cols({"2", "4", "3"}) + card2 +
+         more;
+}
+
+TEST(DeckBelts, RetractorLoadLimiter) {
+  TempDir d;
+  const Model m = read_text(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "20", "1"}))));
+  ASSERT_EQ(m.belts.retractors.size(), 2u);
+  const BeltRetractor& r = m.belts.retractors[1];
+  EXPECT_EQ(r.flopt, 1);
+  ASSERT_EQ(r.limit_switches.size(), 2u);
+  EXPECT_EQ(m.functions.switches[r.limit_switches[0]].id, 100);
+  EXPECT_EQ(m.functions.switches[r.limit_switches[1]].id, 200);
+  EXPECT_EQ(r.limit_forces, (std::vector<double>{4.0, 3.0}));
+  EXPECT_TRUE(m.belts.retractors[0].limit_switches.empty());
+  // An LCFL point naming no *SENSOR_SWITCH, an undefined LCFL curve, an unknown FLOPT.
+  auto e = errors_of(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "21"}),
+                                          curve(21, {{"100", "4.0"}, {"300", "3.0"}}))));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "lcfl", "*SENSOR_SWITCH 300 is not defined"))
+      << test::dump(e);
+  e = errors_of(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "99"}))));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "lcfl", "curve 99 is not defined")) << test::dump(e);
+  e = errors_of(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "20", "3"}))));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "flopt", "FLOPT 3 is not known")) << test::dump(e);
+  // A point whose abscissa is no switch id, one with a force limit <= 0.
+  e = errors_of(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "22"}), curve(22, {{"100.5", "4.0"}}))));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "lcfl", "not a *SENSOR_SWITCH id")) << test::dump(e);
+  e = errors_of(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "22"}), curve(22, {{"100", "0.0"}}))));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "lcfl", "must be > 0")) << test::dump(e);
+  // LCFL as a curve function (of SENSORD switch states): refused by name.
+  e = errors_of(d, belt_deck(limiter(cols({"0", "0", "8", "0", "0", "30"}),
+                                     "*DEFINE_CURVE_FUNCTION\n" + cols({"30"}) + "SENSORD(1) * 2\n")));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "lcfl", "*DEFINE_CURVE_FUNCTION")) << test::dump(e);
+}
+
+TEST(DeckBelts, RefusalsSayWhy) {
+  TempDir d;
+  // DSID and pretensioner types 6, 7, 9: only the manual's remarks describe them.
+  auto e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_RETRACTOR\n" + cols({"2", "4", "3", "", "", "", "", "1"}) +
+                                  cols({"0", "0", "8"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_RETRACTOR", "dsid", "remarks")) << test::dump(e);
+  e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "6", "1"}) + cols({"1", "0.5", "9"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbprty", "remarks")) << test::dump(e);
+  // K and FUNCID: the formula they enter is not given by hbm's sources.
+  e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "3", "", "", "4"}) + cols({"0.5", "3"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "k", "formula")) << test::dump(e);
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "funcid", "formula")) << test::dump(e);
+}
+
 /// A 2 x 2 strip of 2D belt elements (x along the belt, 20 mm long, 10 + 20 mm
 /// wide) of part 5 with *MAT_SEATBELT_2D 6; `mat3`/`mat4`: its cards 3 and 4.
 std::string belt_2d_deck(const std::string& mat3 = "", const std::string& mat4 = "", const std::string& extra = "",

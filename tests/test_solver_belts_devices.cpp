@@ -823,5 +823,202 @@ TEST(SeatbeltRetractor, LockedUnloadsAlongTheShiftedUnloadingCurve) {
   EXPECT_GT(slack, 100);
 }
 
+// --- Friction vs time (FC, FCS < 0), vs normal force (LCNFFD), and the LCFL load limiter.
+
+/// Capstan runs on ring_rig: the worst |T_out / T_in / exp(mu(t) theta) - 1| over the cycles in [t0, t1].
+struct Window {
+  double t0, t1, worst = 0.0;
+  int samples = 0;
+};
+
+TEST(SeatbeltSlipring, FrictionCurveVersusTimeSetsTheCapstanRatio) {
+  // FC < 0: mu(t) from a curve, 0.4 to 25 ms falling to 0.2 at 35 ms. Falling friction lets the ring
+  // slide at once, so the ratio follows exp(mu(t) theta) at 180 deg: 3.51 before, 1.87 after.
+  constexpr double wrap = std::numbers::pi;
+  RingRig r = ring_rig(wrap, 0.0, 0.1, 10, 10.0);
+  const std::vector<double> tx = {0.0, 25.0, 35.0, 1e6}, mu = {0.4, 0.4, 0.2, 0.2};
+  r.m.belts.sliprings[0].fc_curve = test::add_curve(r.m, tx, mu);
+  r.m.control.end_time = 60.0;
+  Simulation sim(r.m);
+  Window w[2] = {{20.0, 25.0}, {40.0, 60.0}};
+  while (!sim.finished()) {
+    sim.step();
+    const double t = sim.time(), ratio = force(sim, r.pulled_el) / force(sim, r.anchor_el);
+    for (Window& x : w)
+      if (t >= x.t0 && t <= x.t1) x.worst = std::max(x.worst, std::abs(ratio / std::exp(lerp(tx, mu, t) * wrap) - 1.0)), ++x.samples;
+  }
+  std::printf("[ belts ] FC curve: max |T_out/T_in / exp(mu(t) theta) - 1| = %.3g (mu 0.4, %d cycles), %.3g (mu 0.2, %d "
+              "cycles), slip %.4g mm\n",
+              w[0].worst, w[0].samples, w[1].worst, w[1].samples, sim.belts().slipring_slip(0));
+  // 2 %: as the constant-coefficient capstan test (quasi-static pull, start-up wave 0.6 %).
+  for (const Window& x : w) {
+    EXPECT_GT(x.samples, 1000);
+    EXPECT_LT(x.worst, 0.02) << "window " << x.t0;
+  }
+}
+
+TEST(SeatbeltSlipring, StaticFrictionCurveLocksTheRingWhenItRises) {
+  // FCS < 0: the static coefficient 0.3 (= FC) to 30 ms, 5 from 31 ms: exp(5 pi) = 6.6e6, far above
+  // any ratio the pull reaches, so from 31 ms on the ring holds (no slip) while the pulled strand's
+  // tension keeps rising; before, it slid at exp(0.3 pi).
+  RingRig r = ring_rig(std::numbers::pi, 0.3, 0.1, 10, 10.0);
+  r.m.belts.sliprings[0].fcs_curve = test::add_curve(r.m, {0.0, 30.0, 31.0, 1e6}, {0.3, 0.3, 5.0, 5.0});
+  r.m.control.end_time = 60.0;
+  Simulation sim(r.m);
+  double slip31 = 0.0, T31 = 0.0, before = 0.0;
+  while (!sim.finished()) {
+    sim.step();
+    const double t = sim.time(), ratio = force(sim, r.pulled_el) / force(sim, r.anchor_el);
+    if (t >= 20.0 && t < 30.0) before = std::max(before, std::abs(ratio / std::exp(0.3 * std::numbers::pi) - 1.0));
+    if (slip31 == 0.0 && t >= 31.0) slip31 = sim.belts().slipring_slip(0), T31 = force(sim, r.pulled_el);
+  }
+  const double slip60 = sim.belts().slipring_slip(0), T60 = force(sim, r.pulled_el);
+  std::printf("[ belts ] FCS curve: sliding before 30 ms |ratio/exp(0.3 pi) - 1| = %.3g; slip %.6g mm at 31 ms, %.6g "
+              "at 60 ms; pulled tension %.4g -> %.4g kN\n",
+              before, slip31, slip60, T31, T60);
+  EXPECT_LT(before, 0.02);  // 2 %: as the capstan test
+  EXPECT_GT(slip31, 1.0);   // it did slide before
+  EXPECT_LT(std::abs(slip60 - slip31), 1e-9);  // held: no slip at all (a ratio of ~4 against 6.6e6)
+  EXPECT_GT(T60, 1.5 * T31);  // while the pull went on stretching strand 2
+}
+
+TEST(SeatbeltSlipring, NormalForceCurveAddsToTheDynamicCoefficient) {
+  // LCNFFD: mu = FC + f(Fn) with FC = 0.2 and f(Fn) = 0.1 Fn (kN), Fn = (T1 + T2) sin(beta / 2)
+  // at a 90 deg wrap (the resultant of the two strand tensions on the ring, along the mean of
+  // their directions). Quasi-static sliding: T_out / T_in = exp((0.2 + 0.1 (T_in + T_out) sin(pi/4)) pi/2).
+  constexpr double wrap = 0.5 * std::numbers::pi;
+  RingRig r = ring_rig(wrap, 0.2, 0.1, 10, 10.0);
+  r.m.belts.sliprings[0].nffd_curve = test::add_curve(r.m, {0.0, 10.0}, {0.0, 1.0});
+  r.m.control.end_time = 50.0;
+  Simulation sim(r.m);
+  const double sn = std::sin(0.5 * wrap);
+  double worst = 0.0, worst_fn = 0.0, effect = 0.0;
+  int samples = 0;
+  while (!sim.finished()) {
+    sim.step();
+    if (sim.time() < 20.0) continue;  // past the start-up waves, as the capstan test
+    const double T_in = force(sim, r.anchor_el), T_out = force(sim, r.pulled_el);
+    const double mu = 0.2 + 0.1 * (T_in + T_out) * sn;
+    worst = std::max(worst, std::abs(T_out / T_in / std::exp(mu * wrap) - 1.0));
+    const double fn = (force(sim, r.ring_el1) + force(sim, r.ring_el2)) * sn;
+    worst_fn = std::max(worst_fn, std::abs(sim.belts().slipring_normal_force(0) / fn - 1.0));
+    effect = T_out / T_in / std::exp(0.2 * wrap) - 1.0;
+    ++samples;
+  }
+  std::printf("[ belts ] LCNFFD: max |T_out/T_in / exp((FC + f(Fn)) theta) - 1| = %.3g over %d cycles; Fn vs "
+              "(T1 + T2) sin(beta/2): %.3g; ratio over exp(FC theta) at the end: +%.3g; slip %.4g mm\n",
+              worst, samples, worst_fn, effect, sim.belts().slipring_slip(0));
+  EXPECT_GT(samples, 1000);
+  EXPECT_LT(worst, 0.02);  // 2 %: as the capstan test (Fn lags one cycle's slip: 1e-4 of the tension)
+  // 1 %: Fn is taken from the tensions before the cycle's slip, the elements' forces after it
+  // (one cycle's slip changes them by about S v dt / h = 3e-3 kN on ~1 kN, 0.3 %).
+  EXPECT_LT(worst_fn, 0.01);
+  EXPECT_GT(effect, 0.1);  // the increment matters: ~0.14 on 0.2 at ~1 kN, +25 % on the ratio
+}
+
+/// A locked retractor (no sensor, LLCID 100 kN/mm) on a 100 mm belt pulled at 0.1 mm/ms
+/// (5 ms ramp: u = 0.1 (t - 2.5)); a COORD sensor on the pulled end (|x| = 100 + u) and
+/// switches 100, 200 firing when u passes u100, u200; LCFL points (100, F100), (200, F200).
+struct LimiterRun {
+  double spool[2] = {0.0, 0.0}, mean[2] = {0.0, 0.0};  ///< per phase window: max |T_spool / F - 1|, far-end mean
+  double limit_at[3] = {0.0, 0.0, 0.0};               ///< the active limit at t = 10, 30, 50 ms
+  double spool_tension_at_40 = 0.0;
+};
+LimiterRun run_limiter(int flopt, double u100, double F100, double u200, double F200, const double F[2],
+                       const double win[2][2], double end) {
+  RetractorRig r = retractor_rig(0.1, 10, 10.0, {0.0, 1.0}, {0.0, 100.0}, 5.0);
+  Model& m = r.m;
+  Sensor s;
+  s.kind = Sensor::Kind::node, s.value = Sensor::Value::coord, s.node1 = r.end_node, s.node2 = -1;
+  m.functions.sensors.push_back(s);
+  m.functions.sensor_order = {0};
+  for (const auto& [id, u] : {std::pair{100, u100}, std::pair{200, u200}}) {
+    SensorSwitch w;
+    w.id = id, w.sensor = 0, w.logic = SensorSwitch::Logic::gt, w.value = 100.0 + u;
+    m.functions.switches.push_back(w);
+  }
+  BeltRetractor& rt = m.belts.retractors[0];
+  rt.flopt = flopt, rt.limit_switches = {0, 1}, rt.limit_forces = {F100, F200};
+  m.control.end_time = end;
+  Simulation sim(m);
+  LimiterRun out;
+  int n[2] = {0, 0};
+  const double marks[3] = {10.0, 30.0, 50.0};
+  int next = 0;
+  while (!sim.finished()) {
+    sim.step();
+    const double t = sim.time();
+    while (next < 3 && t >= marks[next]) out.limit_at[next++] = sim.belts().retractor_load_limit(0);
+    if (out.spool_tension_at_40 == 0.0 && t >= 40.0) out.spool_tension_at_40 = force(sim, r.first_el);
+    for (int k = 0; k < 2; ++k)
+      if (t >= win[k][0] && t <= win[k][1]) {
+        out.spool[k] = std::max(out.spool[k], std::abs(force(sim, r.first_el) / F[k] - 1.0));
+        out.mean[k] += force(sim, r.last_el), ++n[k];
+      }
+  }
+  for (int k = 0; k < 2; ++k) out.mean[k] /= std::max(n[k], 1);
+  std::printf("[ belts ] LCFL FLOPT %d: limits %.3g %.3g %.3g kN at 10 30 50 ms; spool |T/F - 1| %.3g, %.3g; far-end "
+              "mean %.5g, %.5g kN (F %.3g, %.3g)\n",
+              flopt, out.limit_at[0], out.limit_at[1], out.limit_at[2], out.spool[0], out.spool[1], out.mean[0],
+              out.mean[1], F[0], F[1]);
+  return out;
+}
+
+/// The pay-out checks of one limiter run at the phase limits F: the spool's element at F to the
+/// bisection's precision (1e-9), the far end's mean within 1 % (the undamped belt rings after the
+/// limit's onset, +-0.5 kN at most, over hundreds of its 0.06 ms periods in each window).
+void expect_pays_out_at(const LimiterRun& run, const double F[2]) {
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LT(run.spool[k], 1e-9) << "phase " << k;
+    EXPECT_NEAR(run.mean[k], F[k], 0.01 * F[k]) << "phase " << k;
+  }
+}
+
+// The tension reaches 2 kN at u = 2.02 mm (t = 22.7 ms: T = 0.99 u, the belt's 1 kN/mm in series with
+// the spool's 100), 2.5 kN at 2.53 mm (27.8 ms); a switch at u = 0.5 fires at 7.5 ms, one at u = 4 at 42.5 ms.
+constexpr double kWin[2][2] = {{32.0, 42.0}, {48.0, 70.0}};
+
+TEST(SeatbeltRetractor, LoadLimiterFlopt0TakesTheSwitchesInSequence) {
+  // Point 1 (switch 100, 2 kN) fires first, point 2 (switch 200, 2.5 kN) at 42.5 ms: 2 then 2.5 kN.
+  const double F[2] = {2.0, 2.5};
+  const LimiterRun run = run_limiter(0, 0.5, 2.0, 4.0, 2.5, F, kWin, 70.0);
+  EXPECT_EQ(run.limit_at[0], 2.0);
+  EXPECT_EQ(run.limit_at[2], 2.5);
+  expect_pays_out_at(run, F);
+  // Switch 200 first (u = 0.5) and point 1's switch 100 only at 42.5 ms: in sequence, point 2 is not
+  // checked before point 1, so there is no limit to 40 ms and the tension follows LLCID past 2 kN.
+  const double G[2] = {1.0, 1.0};
+  const double none[2][2] = {{1e9, 1e9}, {1e9, 1e9}};
+  const LimiterRun order = run_limiter(0, 4.0, 2.5, 0.5, 2.0, G, none, 40.0);
+  EXPECT_EQ(order.limit_at[0], 0.0);
+  EXPECT_EQ(order.limit_at[1], 0.0);
+  EXPECT_NEAR(order.spool_tension_at_40, 0.99 * 0.1 * (40.0 - 2.5), 0.02 * 3.7);  // 2 %: T = 0.99 u, the ramp's ripple
+}
+
+TEST(SeatbeltRetractor, LoadLimiterFlopt1TakesTheMostRecentlyFiredSwitch) {
+  // Switch 200 (point 2, 2 kN) fires first, switch 100 (point 1, 2.5 kN) at 42.5 ms: the most
+  // recently fired sets the limit, whatever the order of the points: 2 then 2.5 kN.
+  const double F[2] = {2.0, 2.5};
+  const LimiterRun run = run_limiter(1, 4.0, 2.5, 0.5, 2.0, F, kWin, 70.0);
+  EXPECT_EQ(run.limit_at[0], 2.0);
+  EXPECT_EQ(run.limit_at[2], 2.5);
+  expect_pays_out_at(run, F);
+}
+
+TEST(SeatbeltRetractor, LoadLimiterFlopt2TakesTheLeastForceOfTheFired) {
+  // The FLOPT 1 run: 2 kN fired first, then 2.5 kN: the least stays, 2 kN throughout.
+  const double F[2] = {2.0, 2.0};
+  const LimiterRun run = run_limiter(2, 4.0, 2.5, 0.5, 2.0, F, kWin, 70.0);
+  EXPECT_EQ(run.limit_at[0], 2.0);
+  EXPECT_EQ(run.limit_at[2], 2.0);
+  expect_pays_out_at(run, F);
+  // 2.5 kN first, then 2 kN: the limit drops to the lesser, and the spool pays out at it.
+  const double G[2] = {2.5, 2.0};
+  const LimiterRun drop = run_limiter(2, 0.5, 2.5, 4.0, 2.0, G, kWin, 70.0);
+  EXPECT_EQ(drop.limit_at[0], 2.5);
+  EXPECT_EQ(drop.limit_at[2], 2.0);
+  expect_pays_out_at(drop, G);
+}
+
 }  // namespace
 }  // namespace hbm
