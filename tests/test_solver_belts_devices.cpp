@@ -877,7 +877,7 @@ TEST(SeatbeltSlipring, StaticFrictionCurveLocksTheRingWhenItRises) {
               "at 60 ms; pulled tension %.4g -> %.4g kN\n",
               before, slip31, slip60, T31, T60);
   EXPECT_LT(before, 0.02);  // 2 %: as the capstan test
-  EXPECT_GT(slip31, 1.0);   // it did slide before
+  EXPECT_GT(slip31, 0.5);   // it did slide before (about strand 1's stretch, 0.8 mm)
   EXPECT_LT(std::abs(slip60 - slip31), 1e-9);  // held: no slip at all (a ratio of ~4 against 6.6e6)
   EXPECT_GT(T60, 1.5 * T31);  // while the pull went on stretching strand 2
 }
@@ -958,9 +958,9 @@ LimiterRun run_limiter(int flopt, double u100, double F100, double u200, double 
   }
   for (int k = 0; k < 2; ++k) out.mean[k] /= std::max(n[k], 1);
   std::printf("[ belts ] LCFL FLOPT %d: limits %.3g %.3g %.3g kN at 10 30 50 ms; spool |T/F - 1| %.3g, %.3g; far-end "
-              "mean %.5g, %.5g kN (F %.3g, %.3g)\n",
+              "mean %.5g, %.5g kN (F %.3g, %.3g); spool tension at 40 ms %.5g kN\n",
               flopt, out.limit_at[0], out.limit_at[1], out.limit_at[2], out.spool[0], out.spool[1], out.mean[0],
-              out.mean[1], F[0], F[1]);
+              out.mean[1], F[0], F[1], out.spool_tension_at_40);
   return out;
 }
 
