@@ -413,18 +413,20 @@ void Belts::update_ring(Ring& s, double time, double dt, double* x, double* v) {
     double n[3];
     for (int k = 0; k < 3; ++k) n[k] = u[k] / nu + w[k] / nw;
     const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (nn > 1e-12)
-      Fn = (T1 * (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]) / nu + T2 * (w[0] * n[0] + w[1] * n[1] + w[2] * n[2]) / nw) / nn;
+    if (nn > 1e-12) {
+      const double c1 = (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]) / (nu * nn);
+      const double c2 = (w[0] * n[0] + w[1] * n[1] + w[2] * n[2]) / (nw * nn);
+      Fn = T1 * c1 + T2 * c2;
+    }
   }
   // The coefficients of the cycle: FC (or its curve at t) + f_LCNFFD(Fn); FCS (or its curve) + f_LCNFFS(Fn),
   // where no static coefficient is given (FCS 0) the dynamic one, with f_LCNFFS(Fn) in place of f_LCNFFD(Fn)
   // if LCNFFS is given. Never below 0.
-  const double fc = s.fc.x.empty() ? d.fc : s.fc(time);
-  const double mu_d0 = std::max(0.0, fc + (s.nffd.x.empty() ? 0.0 : s.nffd(Fn)));
+  const double f_d = s.nffd.x.empty() ? 0.0 : s.nffd(Fn), f_s = s.nffs.x.empty() ? 0.0 : s.nffs(Fn);
+  const double fc = s.fc.x.empty() ? d.fc : s.fc(time), fcs = s.fcs.x.empty() ? d.fcs : s.fcs(time);
   const bool has_static = !s.fcs.x.empty() || d.fcs > 0.0;
-  const double mu_s = has_static ? std::max(0.0, (s.fcs.x.empty() ? d.fcs : s.fcs(time)) + (s.nffs.x.empty() ? 0.0 : s.nffs(Fn)))
-                      : s.nffs.x.empty() ? mu_d0
-                                         : std::max(0.0, fc + s.nffs(Fn));
+  const double mu_d0 = std::max(0.0, fc + f_d);
+  const double mu_s = std::max(0.0, has_static ? fcs + f_s : fc + (s.nffs.x.empty() ? f_d : f_s));
   // DC: the dynamic coefficient decays from the static one with the slip rate.
   const double mu_d = d.dc > 0.0 ? mu_d0 + (mu_s - mu_d0) * std::exp(-d.dc * std::abs(rate)) : mu_d0;
   s.mu_d = mu_d, s.mu_s = mu_s, s.normal = Fn;

@@ -916,6 +916,36 @@ TEST(SeatbeltSlipring, NormalForceCurveAddsToTheDynamicCoefficient) {
   EXPECT_GT(effect, 0.1);  // the increment matters: ~0.14 on 0.2 at ~1 kN, +25 % on the ratio
 }
 
+TEST(SeatbeltSlipring, NormalForceCurveAddsToTheStaticCoefficient) {
+  // LCNFFS: mu_s = FCS + f(Fn) with FC = FCS = 0.3 and f = 0 up to Fn = 3 kN, 5 from 3.01 kN; at
+  // 180 deg Fn = T1 + T2. The ring slides at exp(0.3 pi) until the two tensions sum to 3 kN, then
+  // holds (exp(5.3 pi) = 1.7e7) while the pull goes on.
+  RingRig r = ring_rig(std::numbers::pi, 0.3, 0.1, 10, 10.0);
+  r.m.belts.sliprings[0].fcs = 0.3;
+  r.m.belts.sliprings[0].nffs_curve = test::add_curve(r.m, {0.0, 3.0, 3.01, 1e6}, {0.0, 0.0, 5.0, 5.0});
+  r.m.control.end_time = 60.0;
+  Simulation sim(r.m);
+  double before = 0.0, slip_stop = -1.0, sum_stop = 0.0, last_slip = 0.0;
+  while (!sim.finished()) {
+    sim.step();
+    const double t = sim.time(), slip = sim.belts().slipring_slip(0);
+    const double sum = force(sim, r.ring_el1) + force(sim, r.ring_el2);
+    if (t >= 20.0 && sum < 2.9)
+      before = std::max(before, std::abs(force(sim, r.pulled_el) / force(sim, r.anchor_el) / std::exp(0.3 * std::numbers::pi) - 1.0));
+    if (slip_stop < 0.0 && t > 20.0 && slip == last_slip) slip_stop = slip, sum_stop = sum;
+    last_slip = slip;
+  }
+  const double slip60 = sim.belts().slipring_slip(0);
+  std::printf("[ belts ] LCNFFS: sliding |ratio/exp(0.3 pi) - 1| = %.3g; stuck at slip %.6g mm with T1 + T2 = %.5g kN; "
+              "slip %.6g mm at 60 ms, T1 + T2 = %.4g kN\n",
+              before, slip_stop, sum_stop, slip60, force(sim, r.ring_el1) + force(sim, r.ring_el2));
+  EXPECT_LT(before, 0.02);  // 2 %: as the capstan test
+  // Sticks where T1 + T2 passes 3 kN: within the curve's 0.01 kN step plus one cycle's rise (1e-3 kN).
+  EXPECT_GE(sum_stop, 3.0);
+  EXPECT_LT(sum_stop, 3.0 + 0.01 + 0.002);
+  EXPECT_LT(std::abs(slip60 - slip_stop), 1e-9);  // and holds to the end
+}
+
 /// A locked retractor (no sensor, LLCID 100 kN/mm) on a 100 mm belt pulled at 0.1 mm/ms
 /// (5 ms ramp: u = 0.1 (t - 2.5)); a COORD sensor on the pulled end (|x| = 100 + u) and
 /// switches 100, 200 firing when u passes u100, u200; LCFL points (100, F100), (200, F200).
