@@ -22,6 +22,10 @@ hbm_test_area(material hbm_materials)
 hbm_test_area(post hbm_post)
 hbm_test_area(solver hbm_solver)    # solver, elements, verification against closed forms
 hbm_test_area(cli hbm_solver)       # end-to-end runs of the hbm executable
+hbm_test_area(models hbm_solver)    # the bundled occupant models (hbm_meshes/)
+if(TARGET hbm_models_tests)
+  target_link_libraries(hbm_models_tests PRIVATE nlohmann_json::nlohmann_json)
+endif()
 
 # Validation runs (minutes, not in the default suite `ctest -LE long`): gtest tests named
 # <Suite>Validation.DISABLED_*, run by `ctest -L validation`.
@@ -43,3 +47,12 @@ foreach(t hbm_post_tests hbm_cli_tests)
     target_link_libraries(${t} PRIVATE PkgConfig::RSVG)
   endif()
 endforeach()
+
+# The shipped models are the generator's output: regenerate each into the build tree and compare
+# byte for byte (hbm_meshes/README.md).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME models_regenerate
+    COMMAND bash -c "set -e; for m in child6 adult50m adult50f; do out=\"$1/$m\"; rm -rf \"$out\"; /usr/bin/python3 \"$0/generator/occupant.py\" \"$0/$m/inputs.json\" -o \"$out\" > /dev/null; for f in \"$0/$m\"/*; do b=$(basename \"$f\"); [ \"$b\" = inputs.json ] || cmp \"$f\" \"$out/$b\"; done; done"
+            ${CMAKE_SOURCE_DIR}/hbm_meshes ${CMAKE_BINARY_DIR}/test_models_regenerate)
+  set_tests_properties(models_regenerate PROPERTIES LABELS "unit" TIMEOUT 300)
+endif()

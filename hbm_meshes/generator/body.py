@@ -9,7 +9,7 @@ from layout import CERVICAL, LUMBAR, THORACIC
 from mesh import Mesh, annulus_section, ellipsoid_shell, frame, ogrid_section
 
 
-RIB_HEIGHT = 12.0  # mm in the adult male, scaled with stature [M]
+RIB_SHARE = 0.55  # rib height over the vertebral spacing (13 mm in the adult male; the rest is intercostal) [M]
 THIGH_CUT = 0.035  # fraction of stature ahead of the hip joints: the thighs' roots
 
 
@@ -37,9 +37,14 @@ class Body:
         self.torso_levels = []  # (z, node ids by unit point) bottom to top
         S = targets.stature
         self.s = S / 1750.0  # size factor against the adult male
-        self.h = 0.75 * (1.0 if targets.sex != "child" else 0.85)  # element size factor
+        self.h = 0.75 if self.s > 0.8 else 0.95  # axial element length factor (a child's elements longer)
 
     # --- helpers
+    def fine(self, n):
+        """Cells around a section: `n` in adults; a child (stature under 1.4 m) gets 3/4 of them (even), so
+        that its elements are not smaller, and its step not shorter, than an adult's by much."""
+        return n if self.s > 0.8 else max(4, 2 * round(0.375 * n))
+
     def rigid(self, pid, name, segment, centre, gyration):
         b = RigidBody(pid, name, segment, centre, gyration)
         self.bodies[pid] = b
@@ -75,13 +80,13 @@ class Body:
     # --- torso: O-grid along z with the spine bodies, ribcage and pelvis
     def torso(self):
         lay, m, S = self.lay, self.mesh, self.t.stature
-        n = 8
+        n = self.fine(8)
         pts, quads, ring, qlayer, rings = ogrid_section(n, core=0.45, layers=(0.3, 0.6, 0.82, 1.0))
         nb = max(3, round(lay.z_s1 / (0.022 * S)))
         z_levels = [lay.z_s1 * k / nb for k in range(nb + 1)]
         # One level per lumbar vertebra; two per thoracic vertebra, the lower and upper edges of its
         # rib (the rib is a strip of shells of height RIB_HEIGHT between them).
-        self.rib_h = RIB_HEIGHT * self.s
+        self.rib_h = RIB_SHARE * (lay.spine_joint_z[0] - lay.spine_joint_z[1])
         vertebra_level = {}  # level index -> vertebra index (0 = T1)
         for k in reversed(range(THORACIC + LUMBAR)):  # L5 up to T1
             z = lay.vertebra_z[k]
@@ -329,7 +334,7 @@ class Body:
             x_front = lay.section(lay.z_hip)[0] + lay.section(lay.z_hip)[1]
             fpid, bpid = P.limb_part(side, "thigh"), P.limb_part(side, "thigh", True)
             self.part_pair(side, "thigh")
-            self.tube(fpid, bpid, (x_front + g, y_leg, z_leg), (knee[0], y_leg, z_leg), r_tp, r_td, 16,
+            self.tube(fpid, bpid, (x_front + g, y_leg, z_leg), (knee[0], y_leg, z_leg), r_tp, r_td, self.fine(16),
                       1.0, hs, f"thigh_{side}")
             self.rigid(bpid, f"FEMUR_{side}", f"thigh_{side}", 0.5 * (hip + knee), (0.07 * S, 0.07 * S, 0.02 * S))
             self.joint("spherical", f"HIP_{side}", P.PELVIS, bpid, hip, stiffness="hip")
@@ -339,7 +344,7 @@ class Body:
             top = knee - np.array([0.0, 0.0, r_td + g])
             foot_r = 0.45 * L("ankle_height")  # the foot's top stays below the ankle and the shank's end
             bottom = ankle + np.array([0.0, 0.0, g])
-            self.tube(spid, sbpid, top, bottom, r_sp, r_sd, 12, 1.0, hs, f"shank_{side}")
+            self.tube(spid, sbpid, top, bottom, r_sp, r_sd, self.fine(12), 1.0, hs, f"shank_{side}")
             self.rigid(sbpid, f"TIBIA_{side}", f"shank_{side}", 0.5 * (knee + ankle), (0.07 * S, 0.07 * S, 0.015 * S))
             self.joint("revolute", f"KNEE_{side}", bpid, sbpid, knee, axis=(0.0, 1.0, 0.0), stiffness="knee")
             lf = L("foot")
@@ -350,7 +355,7 @@ class Body:
             heel = np.array([ankle[0] - 0.22 * lf, y_leg, zf])
             toe = np.array([ankle[0] + 0.78 * lf, y_leg, zf])
             # the foot tube lies below the shank tube's end: start it ahead of the shank where they would meet
-            self.tube(fp, fbp, heel, toe, foot_r, 0.8 * foot_r, 10, 1.6, hs, f"foot_{side}")
+            self.tube(fp, fbp, heel, toe, foot_r, 0.8 * foot_r, self.fine(10), 1.6, hs, f"foot_{side}")
             self.rigid(fbp, f"FOOT_{side}", f"foot_{side}", 0.5 * (heel + toe), (0.05 * S, 0.05 * S, 0.02 * S))
             self.joint("revolute", f"ANKLE_{side}", sbpid, fbp, ankle, axis=(0.0, 1.0, 0.0), stiffness="ankle")
             self.z_floor = z_floor
@@ -367,17 +372,17 @@ class Body:
             hand_end = wrist + np.array([L("hand"), 0.0, 0.0])
             up, ub = P.limb_part(side, "upper_arm"), P.limb_part(side, "upper_arm", True)
             self.part_pair(side, "upper_arm")
-            self.tube(up, ub, shoulder - np.array([0, 0, g]), elbow, r_ua, 0.85 * r_ua, 12, 1.0, hs, f"upper_arm_{side}")
+            self.tube(up, ub, shoulder - np.array([0, 0, g]), elbow, r_ua, 0.85 * r_ua, self.fine(12), 1.0, hs, f"upper_arm_{side}")
             self.rigid(ub, f"HUMERUS_{side}", f"upper_arm_{side}", 0.5 * (shoulder + elbow), (0.05 * S, 0.05 * S, 0.01 * S))
             self.joint("spherical", f"SHOULDER_{side}", P.vertebra_part("T1"), ub, shoulder, stiffness="shoulder")
             fa, fab = P.limb_part(side, "forearm"), P.limb_part(side, "forearm", True)
             self.part_pair(side, "forearm")
-            self.tube(fa, fab, elbow + np.array([r_ua + g, 0, 0]), wrist, r_fa, 0.68 * r_fa, 12, 1.0, hs, f"forearm_{side}")
+            self.tube(fa, fab, elbow + np.array([r_ua + g, 0, 0]), wrist, r_fa, 0.68 * r_fa, self.fine(12), 1.0, hs, f"forearm_{side}")
             self.rigid(fab, f"FOREARM_{side}", f"forearm_{side}", 0.5 * (elbow + wrist), (0.04 * S, 0.04 * S, 0.008 * S))
             self.joint("revolute", f"ELBOW_{side}", ub, fab, elbow, axis=(0.0, 1.0, 0.0), stiffness="elbow")
             hp, hb = P.limb_part(side, "hand"), P.limb_part(side, "hand", True)
             self.part_pair(side, "hand")
-            self.tube(hp, hb, wrist + np.array([g, 0, 0]), hand_end, r_h, 0.8 * r_h, 8, 1.7, hs, f"hand_{side}")
+            self.tube(hp, hb, wrist + np.array([g, 0, 0]), hand_end, r_h, 0.8 * r_h, self.fine(8), 1.7, hs, f"hand_{side}")
             self.rigid(hb, f"HAND_{side}", f"hand_{side}", 0.5 * (wrist + hand_end), (0.02 * S, 0.02 * S, 0.01 * S))
             self.joint("spherical", f"WRIST_{side}", fab, hb, wrist, stiffness="wrist")
             self.named[f"KNEE_{side}"] = self.point(bpid, knee)

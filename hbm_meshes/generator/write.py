@@ -10,7 +10,7 @@ from kfile import Deck, curve, element_rows, node_rows, node_set, num, row
 # m_ref at th_ref degrees; extension (th < 0 about y) scaled by `ext`; damping c in N m s/rad.
 # hbm's reading of the ranges reported for functional spinal units (cervical: Wheeldon et al. 2006;
 # thoracic and lumbar: Panjabi et al. 1976, Heuer et al. 2007) and of passive limb joints [M].
-JOINT_RPS = 0.25
+JOINT_RPS = 0.1
 
 # Node set ids of the segments (the contract with tests and users: docs/models.md).
 SEGMENT_SET_IDS = {"head_neck": 1, "torso": 2, "pelvis": 3}
@@ -125,7 +125,8 @@ def write_model(body, path, report):
         jid, cid = j + 1, j + 1
         kw = "CONSTRAINED_JOINT_SPHERICAL_ID" if jt["kind"] == "spherical" else "CONSTRAINED_JOINT_REVOLUTE_ID"
         # RPS 0.25: a vertebra or T1 holds up to four joints, whose summed penalty frequencies would
-        # otherwise set the model's step (docs/theory/joints.md); a quarter of the penalty doubles it.
+        # otherwise set the model's step (docs/theory/joints.md); a tenth of the penalty gives about 3 times
+        # the step. The gap it allows is microns (k = 0.025 m/dt^2: 3e2 kN/mm on a 50 g vertebra at 2 us).
         pairs = jt["nodes"] + [None] * (6 - len(jt["nodes"]))
         d.kw(kw, f"{jid:10d}{jt['name']}\n", row(pairs + [JOINT_RPS]))
         law = JOINT_LAWS[jt["stiffness"]]

@@ -1,0 +1,269 @@
+// The bundled occupant models (hbm_meshes/, issue 10): the shipped keyword files as hbm reads them,
+// checked against their generation inputs (inputs.json: stature, mass, seated height, de Leva's mass
+// and centre-of-mass fractions). Masses and centres come from hbm's own set-up (nodal masses, rigid
+// bodies with their *PART_INERTIA), not from the generator's bookkeeping.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "decks/deck_reader.hpp"
+#include "solver/simulation.hpp"
+
+namespace hbm {
+namespace {
+
+using nlohmann::json;
+
+const std::string kMeshes = std::string(HBM_SOURCE_DIR) + "/hbm_meshes/";
+
+// Segment node-set ids and the de Leva fractions each holds (docs/models.md).
+struct Segment {
+  int set;
+  const char* name;
+  std::vector<const char*> fractions;
+};
+const std::vector<Segment> kSegments = {
+    {1, "head_neck", {"head_neck"}}, {2, "torso", {"upper_trunk", "mid_trunk"}}, {3, "pelvis", {"lower_trunk"}},
+    {11, "upper_arm_L", {"upper_arm"}}, {12, "forearm_L", {"forearm"}}, {13, "hand_L", {"hand"}},
+    {14, "thigh_L", {"thigh"}}, {15, "shank_L", {"shank"}}, {16, "foot_L", {"foot"}},
+    {21, "upper_arm_R", {"upper_arm"}}, {22, "forearm_R", {"forearm"}}, {23, "hand_R", {"hand"}},
+    {24, "thigh_R", {"thigh"}}, {25, "shank_R", {"shank"}}, {26, "foot_R", {"foot"}}};
+
+struct Loaded {
+  json inputs;
+  Model model;
+  std::unique_ptr<Simulation> sim;
+  std::map<std::string, int> named;  // reference point -> node index
+  std::map<int, int> set_of_node;    // node index -> segment set id
+  std::map<int, int> set_of_body;    // rigid body -> segment set id
+
+  Vec3 x(int node) const {
+    const double* p = &model.coordinates[3 * static_cast<std::size_t>(node)];
+    return {p[0], p[1], p[2]};
+  }
+  Vec3 at(const std::string& name) const { return x(named.at(name)); }
+};
+
+int part_id(const Model& m, int index) { return m.parts[static_cast<std::size_t>(index)].id; }
+
+// The segment of a rigid body, by the part numbering of hbm_meshes/generator/parts.py: the head and
+// C1-C7 to the head and neck, T1-L5 to the torso or the pelvis by their height against the L3/L4 joint,
+// the pelvis to the pelvis, limb bones (side base 100/200 + 2, 4, ..., 12) to their limb.
+int segment_of_part(const Loaded& l, int pid, const Vec3& centre) {
+  if (pid == 1 || (pid >= 21 && pid <= 27)) return 1;
+  if (pid == 11) return 3;
+  if ((pid >= 31 && pid <= 42) || (pid >= 51 && pid <= 55)) return centre[2] > l.at("L3_L4")[2] ? 2 : 3;
+  if (pid > 100 && pid <= 212 && pid % 2 == 0) return (pid > 200 ? 20 : 10) + (pid % 100) / 2;
+  return 0;
+}
+
+const Loaded& load(const std::string& name, const std::string& deck = "gravity_active.k") {
+  static std::map<std::string, std::unique_ptr<Loaded>> cache;
+  const std::string key = name + "/" + deck;
+  if (auto it = cache.find(key); it != cache.end()) return *it->second;
+  auto l = std::make_unique<Loaded>();
+  std::ifstream in(kMeshes + name + "/inputs.json");
+  l->inputs = json::parse(in);
+  ReadOptions strict;
+  strict.strict = true;  // an unsupported or unknown keyword is an error
+  l->model = read_deck(kMeshes + name + "/" + deck, strict);
+  l->sim = std::make_unique<Simulation>(l->model);
+  const auto& out = l->model.output;
+  for (std::size_t k = 0; k < out.history_nodes.size(); ++k) {
+    const std::string& h = out.history_node_headings[k];
+    const std::string word = h.substr(0, h.find_first_of(" ,"));
+    l->named.emplace(word, out.history_nodes[k]);
+  }
+  for (const NodeSet& s : l->model.node_sets)
+    if (s.id < 100)
+      for (int n : s.nodes) l->set_of_node[n] = s.id;
+  const RigidBodies& rb = l->sim->rigid_bodies();
+  for (std::size_t b = 0; b < rb.size(); ++b) {
+    const RigidBody& body = rb.body(b);
+    if (body.parts.empty()) continue;
+    // the anatomical centre of a spine body: its own box's nodes (the part's elements), not its centre of mass
+    const int pid = part_id(l->model, body.parts[0]);
+    Vec3 c{};
+    int count = 0;
+    for (std::size_t e = 0; e < l->model.solids.size(); ++e)
+      if (l->model.solids.part_index[e] == body.parts[0])
+        for (int a = 0; a < 8; ++a) {
+          const Vec3 p = l->x(l->model.solids.nodes[e][static_cast<std::size_t>(a)]);
+          for (int i = 0; i < 3; ++i) c[i] += p[i];
+          ++count;
+        }
+    if (count) for (double& v : c) v /= count;
+    l->set_of_body[static_cast<int>(b)] = segment_of_part(*l, pid, count ? c : body.centre0);
+  }
+  return *cache.emplace(key, std::move(l)).first->second;
+}
+
+struct MassMoment {
+  double m = 0;
+  Vec3 mx{};
+  void add(double mass, const Vec3& p) {
+    m += mass;
+    for (int i = 0; i < 3; ++i) mx[i] += mass * p[i];
+  }
+  Vec3 centre() const { return {mx[0] / m, mx[1] / m, mx[2] / m}; }
+};
+
+// Mass and centre of the segments `sets` from hbm's set-up: nodal masses of the deformable nodes
+// (a rigid body's nodes carry none after set-up) plus the rigid bodies of those segments.
+MassMoment segment_mass(const Loaded& l, const std::set<int>& sets) {
+  MassMoment mm;
+  const std::vector<double>& mass = l.sim->nodal_mass();
+  for (const auto& [n, s] : l.set_of_node)
+    if (sets.count(s)) mm.add(mass[static_cast<std::size_t>(n)], l.x(n));
+  const RigidBodies& rb = l.sim->rigid_bodies();
+  for (const auto& [b, s] : l.set_of_body)
+    if (sets.count(s)) mm.add(rb.body(static_cast<std::size_t>(b)).mass, rb.body(static_cast<std::size_t>(b)).centre0);
+  return mm;
+}
+
+// The centre of the torso's cross-section (front and back skin) at height z, interpolated between
+// the torso's node levels.
+double torso_section_centre(const Loaded& l, double z) {
+  std::map<long, std::pair<double, double>> levels;  // z (1e-6 mm) -> min, max x
+  for (const auto& [n, s] : l.set_of_node) {
+    if (s != 2 && s != 3) continue;
+    const Vec3 p = l.x(n);
+    if (std::abs(p[1]) > 1e-6) continue;  // the mid-sagittal nodes: front and back skin are among them
+    auto [it, fresh] = levels.try_emplace(std::lround(p[2] * 1e6), p[0], p[0]);
+    it->second.first = std::min(it->second.first, p[0]);
+    it->second.second = std::max(it->second.second, p[0]);
+  }
+  auto hi = levels.lower_bound(std::lround(z * 1e6));
+  EXPECT_TRUE(hi != levels.begin() && hi != levels.end()) << "z " << z << " outside the torso";
+  auto lo = std::prev(hi);
+  const double z0 = lo->first * 1e-6, z1 = hi->first * 1e-6;
+  const double c0 = 0.5 * (lo->second.first + lo->second.second), c1 = 0.5 * (hi->second.first + hi->second.second);
+  return c0 + (c1 - c0) * (z - z0) / (z1 - z0);
+}
+
+class BundledModel : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BundledModel, TotalAndSegmentMassesWithinFivePercentOfTheirTargets) {
+  const Loaded& l = load(GetParam());
+  const double body_mass = l.inputs["mass"];
+  double total = 0;
+  for (const Segment& s : kSegments) {
+    double fraction = 0;
+    for (const char* f : s.fractions) fraction += l.inputs["mass_fractions"][f].get<double>();
+    const double target = fraction * body_mass, got = segment_mass(l, {s.set}).m;
+    total += got;
+    EXPECT_NEAR(got, target, 0.05 * target) << s.name;  // the issue's bound
+    // the generator balances each segment exactly (its flesh from the mesh, the rest on its bones);
+    // 1e-3 covers hbm's one-point hexahedron volumes against the generator's exact ones
+    EXPECT_NEAR(got, target, 1e-3 * target) << s.name;
+  }
+  EXPECT_NEAR(total, body_mass, 0.05 * body_mass);
+  EXPECT_NEAR(total, body_mass, 1e-3 * body_mass);  // as above
+  // every mass of the occupant is in a segment: the whole model (without the seat) is the sum
+  double all = 0;
+  const std::vector<double>& mass = l.sim->nodal_mass();
+  const RigidBodies& rb = l.sim->rigid_bodies();
+  for (std::size_t n = 0; n < mass.size(); ++n) all += mass[n];
+  for (std::size_t b = 0; b < rb.size(); ++b)
+    if (!rb.body(b).parts.empty() && part_id(l.model, rb.body(b).parts[0]) != 900) all += rb.body(b).mass;
+  EXPECT_NEAR(all, total, 1e-6 * total);  // muscle trusses are massless lines (1e-9 density)
+}
+
+TEST_P(BundledModel, CentresOfGravityOfHeadTorsoAndPelvisWithinOneCentimetre) {
+  const Loaded& l = load(GetParam());
+  const double S = l.inputs["stature"], H = l.inputs["proportions"]["head_height"].get<double>() * S;
+  // head: its rigid body; target 0.011 S in front of and 0.17 head heights above the condyles (docs/models.md)
+  const RigidBodies& rb = l.sim->rigid_bodies();
+  const RigidBody* head = nullptr;
+  for (std::size_t b = 0; b < rb.size(); ++b)
+    if (!rb.body(b).parts.empty() && part_id(l.model, rb.body(b).parts[0]) == 1) head = &rb.body(b);
+  ASSERT_NE(head, nullptr);
+  const Vec3 oc = l.at("OC");
+  const Vec3 head_target{oc[0] + 0.011 * S, 0.0, oc[2] + 0.17 * H};
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i) d2 += std::pow(head->centre0[i] - head_target[i], 2);
+  EXPECT_LT(std::sqrt(d2), 10.0);  // the issue's 1 cm
+  // trunk (torso + pelvis) and pelvis: de Leva's fractions along the axis from C7/T1 (the omphalion
+  // level L3/L4 for the pelvis) to the H-point; AP position at the centre of the cross-section there
+  const Vec3 hp = l.at("H_POINT");
+  for (const auto& [label, top_name, fraction, sets] :
+       {std::tuple{"trunk", "C7_T1", l.inputs["com_fractions"]["trunk"].get<double>(), std::set<int>{2, 3}},
+        std::tuple{"pelvis", "L3_L4", l.inputs["com_fractions"]["lower_trunk"].get<double>(), std::set<int>{3}}}) {
+    const Vec3 top = l.at(top_name);
+    const double z = top[2] + fraction * (hp[2] - top[2]);
+    const Vec3 target{torso_section_centre(l, z), 0.0, z};
+    const Vec3 c = segment_mass(l, sets).centre();
+    double e2 = 0;
+    for (int i = 0; i < 3; ++i) e2 += std::pow(c[i] - target[i], 2);
+    EXPECT_LT(std::sqrt(e2), 10.0) << label;  // the issue's 1 cm
+  }
+}
+
+TEST_P(BundledModel, StatureAndSeatedHeightWithinOnePercent) {
+  const Loaded& l = load(GetParam());
+  const double S = l.inputs["stature"], SH = l.inputs["seated_height"];
+  double z_min = 1e30;  // the seat surface: the lowest point of buttocks and thighs
+  for (const auto& [n, s] : l.set_of_node)
+    if (s == 2 || s == 3 || s == 14 || s == 24) z_min = std::min(z_min, l.x(n)[2]);
+  const Vec3 v = l.at("VERTEX"), hp = l.at("H_POINT"), k = l.at("KNEE_L"), a = l.at("ANKLE_L"), heel = l.at("HEEL_L");
+  const double seated = v[2] - z_min;
+  // standing stature from the seated posture: vertex over the hip joints, thigh (horizontal), shank
+  // (vertical), ankle over the sole
+  const double stature = (v[2] - hp[2]) + (k[0] - hp[0]) + (k[2] - a[2]) + (a[2] - heel[2]);
+  EXPECT_NEAR(seated, SH, 0.01 * SH);  // the issue's 1 %
+  EXPECT_NEAR(stature, S, 0.01 * S);   // the issue's 1 %
+}
+
+TEST_P(BundledModel, PassesCheckWithoutPenetrationAndWithAStepAboveHalfAMicrosecond) {
+  for (const char* deck : {"gravity_active.k", "gravity_passive.k"}) {
+    const Loaded& l = load(GetParam(), deck);  // strict reading: no unsupported or unknown keyword
+    for (const std::string& note : l.sim->notes()) {
+      const auto at = note.find("deepest ");
+      if (note.find("initial penetration") == std::string::npos || at == std::string::npos) continue;
+      EXPECT_LE(std::stod(note.substr(at + 8)), 0.1) << note;  // the issue's 0.1 mm
+    }
+    // 0.5 us (deck time in ms), without mass scaling
+    EXPECT_EQ(l.model.control.dt2ms, 0.0);
+    EXPECT_GE(l.sim->next_dt(), 5e-4);
+    for (const ElementStep& s : l.sim->smallest_steps(1)) EXPECT_GE(s.dt, 5e-4) << s.keyword << " " << s.element_id;
+  }
+  const Loaded& active = load(GetParam(), "gravity_active.k");
+  const Loaded& passive = load(GetParam(), "gravity_passive.k");
+  EXPECT_EQ(active.model.controllers.pid.size(), 3u);  // head in space, cervical, lumbar
+  EXPECT_TRUE(passive.model.controllers.pid.empty());
+  const std::size_t elements = active.model.solids.size() + active.model.shells.size() + active.model.beams.size();
+  const bool child = std::string(GetParam()).rfind("child", 0) == 0;
+  EXPECT_LE(elements, child ? 50000u : 150000u);  // the issue's sizes
+}
+
+TEST_P(BundledModel, HasTheNamedReferencePointsAndTwentyMusclesPerSideInNeckAndLumbarSpine) {
+  const Loaded& l = load(GetParam());
+  for (const char* name : {"HEAD_CG", "NASION", "FOREHEAD", "TRAGION_L", "TRAGION_R", "T1", "T8", "T12", "STERNUM_UPPER",
+                           "STERNUM_MID", "STERNUM_LOWER", "SPINE_UPPER", "SPINE_MID", "SPINE_LOWER", "H_POINT"})
+    EXPECT_TRUE(l.named.count(name)) << name;
+  // a neck muscle reaches above C7/T1, a lumbar one below the L3/L4 level; sides by y
+  const double z_c7 = l.at("C7_T1")[2], z_l34 = l.at("L3_L4")[2];
+  std::map<std::string, int> count;
+  for (std::size_t e = 0; e < l.model.beams.size(); ++e) {
+    const Part& p = l.model.parts[static_cast<std::size_t>(l.model.beams.part_index[e])];
+    if (l.model.materials[static_cast<std::size_t>(p.material_index)].keyword.find("MUSCLE") == std::string::npos) continue;
+    const Vec3 a = l.x(l.model.beams.nodes[e][0]), b = l.x(l.model.beams.nodes[e][1]);
+    const std::string side = a[1] + b[1] > 0 ? "L" : "R";
+    if (std::max(a[2], b[2]) > z_c7) ++count["neck_" + side];
+    if (std::min(a[2], b[2]) < z_l34) ++count["lumbar_" + side];
+  }
+  for (const char* k : {"neck_L", "neck_R", "lumbar_L", "lumbar_R"}) EXPECT_GE(count[k], 20) << k;  // the issue's 20
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, BundledModel, ::testing::Values("child6", "adult50m", "adult50f"));
+
+}  // namespace
+}  // namespace hbm
