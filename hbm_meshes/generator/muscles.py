@@ -89,16 +89,12 @@ def add(body):
         xc, a, b = lay.section(z)
         return xc + a, b
 
-    def nearest_torso_node(p):
-        best, bd = None, 1e30
-        for z, ids in body.torso_levels:
-            if abs(z - p[2]) > 40 * s:
-                continue
-            for n in ids:
-                dd = np.linalg.norm(m.coords(n) - p)
-                if dd < bd:
-                    best, bd = n, dd
-        return best
+    cage = sorted({n for pid in (P.RIBS, P.CARTILAGE, P.STERNUM) for _, ns in m.parts[pid].elements for n in ns})
+
+    def nearest_rib_node(p):
+        """The ribcage node nearest to p: the abdominal muscles pull on the ribs, not on a flesh node."""
+        x = np.array([m.coords(n) for n in cage])
+        return cage[int(np.argmin(np.linalg.norm(x - p, axis=1)))]
 
     def attach(owner, point, side):
         sgn = 1.0 if side == "L" else -1.0
@@ -106,13 +102,13 @@ def add(body):
         if owner == "HEAD":
             p = np.array([lay.x_oc, 0.0, lay.z_oc]) + s * flip * np.array(HEAD_POINTS[point])
             return body.point(P.HEAD, p)
-        if owner == "RIB":  # a node of the ribcage's flesh: deformable
+        if owner == "RIB":  # a node of the ribcage: deformable
             r = int(point[3:].split("_")[0])
             z = lay.vertebra_z[r - 1]
             xf, b = torso_front(z)
             xc = lay.section(z)[0]
             p = np.array([xf - 10 * s, sgn * 40 * s, z]) if point.endswith("front") else np.array([xc, sgn * 0.9 * b, z])
-            return nearest_torso_node(p)
+            return nearest_rib_node(p)
         if owner == "FEMUR":
             p = np.array([25 * s, sgn * (lay.hip_half - 10 * s), lay.z_hip - 30 * s])
             return body.point(P.limb_part(side, "thigh", True), p)
