@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decks/deck_reader.hpp"
+#include "solver/rotation.hpp"
 #include "solver/simulation.hpp"
 
 namespace hbm {
@@ -160,6 +162,8 @@ TEST_P(BundledModel, TotalAndSegmentMassesWithinFivePercentOfTheirTargets) {
     for (const char* f : s.fractions) fraction += l.inputs["mass_fractions"][f].get<double>();
     const double target = fraction * body_mass, got = segment_mass(l, {s.set}).m;
     total += got;
+    std::printf("%s %-12s target %8.4f kg  model %8.4f kg  (%+.3f %%)\n", GetParam(), s.name, target, got,
+                100.0 * (got - target) / target);
     EXPECT_NEAR(got, target, 0.05 * target) << s.name;  // the bound
     // the generator balances each segment exactly (its flesh from the mesh, the rest on its bones);
     // 1e-3 covers hbm's one-point hexahedron volumes against the generator's exact ones
@@ -190,6 +194,7 @@ TEST_P(BundledModel, CentresOfGravityOfHeadTorsoAndPelvisWithinOneCentimetre) {
   const Vec3 head_target{oc[0] + 0.011 * S, 0.0, oc[2] + 0.17 * H};
   double d2 = 0;
   for (int i = 0; i < 3; ++i) d2 += std::pow(head->centre0[i] - head_target[i], 2);
+  std::printf("%s head CoG error %.2f mm\n", GetParam(), std::sqrt(d2));
   EXPECT_LT(std::sqrt(d2), 10.0);  // the 1 cm
   // trunk (torso + pelvis) and pelvis: de Leva's fractions along the axis from C7/T1 (the omphalion
   // level L3/L4 for the pelvis) to the H-point; AP position at the centre of the cross-section there
@@ -203,6 +208,8 @@ TEST_P(BundledModel, CentresOfGravityOfHeadTorsoAndPelvisWithinOneCentimetre) {
     const Vec3 c = segment_mass(l, sets).centre();
     double e2 = 0;
     for (int i = 0; i < 3; ++i) e2 += std::pow(c[i] - target[i], 2);
+    std::printf("%s %s CoG error %.2f mm (%+.2f, %+.2f, %+.2f)\n", GetParam(), label, std::sqrt(e2), c[0] - target[0],
+                c[1] - target[1], c[2] - target[2]);
     EXPECT_LT(std::sqrt(e2), 10.0) << label;  // the 1 cm
   }
 }
@@ -218,6 +225,7 @@ TEST_P(BundledModel, StatureAndSeatedHeightWithinOnePercent) {
   // standing stature from the seated posture: vertex over the hip joints, thigh (horizontal), shank
   // (vertical), ankle over the sole
   const double stature = (v[2] - hp[2]) + (k[0] - hp[0]) + (k[2] - a[2]) + (a[2] - heel[2]);
+  std::printf("%s seated height %.2f mm (target %.0f), stature %.2f mm (target %.0f)\n", GetParam(), seated, SH, stature, S);
   EXPECT_NEAR(seated, SH, 0.01 * SH);  // the 1 %
   EXPECT_NEAR(stature, S, 0.01 * S);   // the 1 %
 }
@@ -241,6 +249,9 @@ TEST_P(BundledModel, PassesCheckWithoutPenetrationAndWithAStepAboveHalfAMicrosec
   EXPECT_TRUE(passive.model.controllers.pid.empty());
   const std::size_t elements = active.model.solids.size() + active.model.shells.size() + active.model.beams.size();
   const bool child = std::string(GetParam()).rfind("child", 0) == 0;
+  std::printf("%s elements %zu (solids %zu, shells %zu, trusses %zu), nodes %zu, step %.4g us\n", GetParam(), elements,
+              active.model.solids.size(), active.model.shells.size(), active.model.beams.size(), active.model.num_nodes(),
+              1e3 * active.sim->next_dt());
   EXPECT_LE(elements, child ? 50000u : 150000u);  // the sizes
 }
 
@@ -260,7 +271,55 @@ TEST_P(BundledModel, HasTheNamedReferencePointsAndTwentyMusclesPerSideInNeckAndL
     if (std::max(a[2], b[2]) > z_c7) ++count["neck_" + side];
     if (std::min(a[2], b[2]) < z_l34) ++count["lumbar_" + side];
   }
+  std::printf("%s muscles: neck %d/%d, lumbar %d/%d (left/right)\n", GetParam(), count["neck_L"], count["neck_R"],
+              count["lumbar_L"], count["lumbar_R"]);
   for (const char* k : {"neck_L", "neck_R", "lumbar_L", "lumbar_R"}) EXPECT_GE(count[k], 20) << k;  // the 20
+}
+
+
+// The isolated head-neck (skeleton: head, C1-C7, fixed T1, the model's joint cards), the head rotated
+// quasi-statically by +/-0.5 rad about y (hbm_meshes/generator/flexion.py). With no other load every
+// level carries the same moment, so each level's angle must sit where its own moment-angle curve gives
+// that common moment: a level with a wrong curve, axis or sign would take a different share.
+TEST_P(BundledModel, IsolatedHeadNeckLevelsFollowTheirMomentAngleCurves) {
+  for (const auto& [deck, angle] : {std::pair{"headneck_flexion.k", 0.5}, std::pair{"headneck_extension.k", -0.5}}) {
+    ReadOptions strict;
+    strict.strict = true;
+    const Model m = read_deck(kMeshes + GetParam() + "/" + deck, strict);
+    Simulation sim(m);
+    while (!sim.finished()) sim.step();
+    const RigidBodies& rb = sim.rigid_bodies();
+    auto part = [&](int id) {
+      for (std::size_t i = 0; i < m.parts.size(); ++i)
+        if (m.parts[i].id == id) return static_cast<int>(i);
+      return -1;
+    };
+    const std::vector<int> chain = {31, 27, 26, 25, 24, 23, 22, 21, 1};  // T1, C7 .. C1, head
+    double sum = 0, mean = 0;
+    std::vector<double> moments;
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const int a = part(chain[k]), b = part(chain[k + 1]);
+      const Mat3& ra = rb.rotation(rb.body_of_part(a));
+      const Mat3& rbb = rb.rotation(rb.body_of_part(b));
+      const double theta = rotation_vector(matmul(transpose(ra), rbb))[1];  // relative flexion, T1's axes
+      const JointStiffness* js = nullptr;
+      for (const JointStiffness& j : m.rigid.joint_stiffnesses)
+        if ((j.part_a == a && j.part_b == b) || (j.part_a == b && j.part_b == a)) js = &j;
+      ASSERT_NE(js, nullptr) << chain[k] << "-" << chain[k + 1];
+      ASSERT_GE(js->lcid[1], 0);
+      const double moment = m.curves[static_cast<std::size_t>(js->lcid[1])](theta);  // kN mm = N m
+      std::printf("%s %s level %d-%d: %.3f deg, %.4f N m\n", GetParam(), deck, chain[k], chain[k + 1],
+                  theta * 180.0 / M_PI, moment);
+      sum += theta;
+      moments.push_back(moment);
+      mean += moment / 8.0;
+    }
+    EXPECT_NEAR(sum, angle, 1e-6);  // the levels' rotations add up to the head's prescribed rotation
+    EXPECT_GT(mean * angle, 0.0);   // flexion resisted by a flexion moment
+    // 0.5 %: the levels' residual damping moments and the joints' penalty play at the end of the hold
+    // (measured spread below 0.1 %)
+    for (double mk : moments) EXPECT_NEAR(mk, mean, 0.005 * std::abs(mean)) << deck;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledModel, ::testing::Values("child6", "adult50m", "adult50f"));

@@ -27057,7 +27057,7 @@ extra nodes of FOOT_R
 -62.155754        1.571.794118
 *DEFINE_CURVE_TITLE
 T1-T2 lat moment (kN mm) vs angle (rad)
-       100         0        1.        1.
+      1000         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27101,7 +27101,7 @@ T1-T2 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T1-T2 flex moment (kN mm) vs angle (rad)
-       101         0        1.        1.
+      1001         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -27145,7 +27145,7 @@ T1-T2 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T1-T2 axial moment (kN mm) vs angle (rad)
-       102         0        1.        1.
+      1002         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -27189,12 +27189,12 @@ T1-T2 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T1-T2 damping moment vs rad/ms
-       103         0        1.        1.
+      1005         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          1        31        32         1         1         1
-       100       101       102       103       103       103
+      1000      1001      1002      1005      1005      1005
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -27205,7 +27205,7 @@ T1-T2 damping moment vs rad/ms
 -60.856509        1.548.088235
 *DEFINE_CURVE_TITLE
 T2-T3 lat moment (kN mm) vs angle (rad)
-       104         0        1.        1.
+      1010         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27249,7 +27249,7 @@ T2-T3 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T2-T3 flex moment (kN mm) vs angle (rad)
-       105         0        1.        1.
+      1011         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -27293,7 +27293,7 @@ T2-T3 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T2-T3 axial moment (kN mm) vs angle (rad)
-       106         0        1.        1.
+      1012         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -27337,12 +27337,12 @@ T2-T3 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T2-T3 damping moment vs rad/ms
-       107         0        1.        1.
+      1015         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          2        32        33         2         2         2
-       104       105       106       107       107       107
+      1010      1011      1012      1015      1015      1015
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -27353,7 +27353,7 @@ T2-T3 damping moment vs rad/ms
 -59.705137        1.524.382353
 *DEFINE_CURVE_TITLE
 T3-T4 lat moment (kN mm) vs angle (rad)
-       108         0        1.        1.
+      1020         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27397,7 +27397,7 @@ T3-T4 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T3-T4 flex moment (kN mm) vs angle (rad)
-       109         0        1.        1.
+      1021         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -27441,7 +27441,7 @@ T3-T4 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T3-T4 axial moment (kN mm) vs angle (rad)
-       110         0        1.        1.
+      1022         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -27485,12 +27485,12 @@ T3-T4 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T3-T4 damping moment vs rad/ms
-       111         0        1.        1.
+      1025         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          3        33        34         3         3         3
-       108       109       110       111       111       111
+      1020      1021      1022      1025      1025      1025
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -27501,7 +27501,7 @@ T3-T4 damping moment vs rad/ms
 -58.708932        1.500.676471
 *DEFINE_CURVE_TITLE
 T4-T5 lat moment (kN mm) vs angle (rad)
-       112         0        1.        1.
+      1030         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27545,7 +27545,7 @@ T4-T5 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T4-T5 flex moment (kN mm) vs angle (rad)
-       113         0        1.        1.
+      1031         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -27589,7 +27589,7 @@ T4-T5 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T4-T5 axial moment (kN mm) vs angle (rad)
-       114         0        1.        1.
+      1032         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -27633,12 +27633,12 @@ T4-T5 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T4-T5 damping moment vs rad/ms
-       115         0        1.        1.
+      1035         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          4        34        35         4         4         4
-       112       113       114       115       115       115
+      1030      1031      1032      1035      1035      1035
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -27649,7 +27649,7 @@ T4-T5 damping moment vs rad/ms
 -57.712728        1.476.970588
 *DEFINE_CURVE_TITLE
 T5-T6 lat moment (kN mm) vs angle (rad)
-       116         0        1.        1.
+      1040         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27693,7 +27693,7 @@ T5-T6 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T5-T6 flex moment (kN mm) vs angle (rad)
-       117         0        1.        1.
+      1041         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -27737,7 +27737,7 @@ T5-T6 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T5-T6 axial moment (kN mm) vs angle (rad)
-       118         0        1.        1.
+      1042         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -27781,12 +27781,12 @@ T5-T6 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T5-T6 damping moment vs rad/ms
-       119         0        1.        1.
+      1045         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          5        35        36         5         5         5
-       116       117       118       119       119       119
+      1040      1041      1042      1045      1045      1045
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -27797,7 +27797,7 @@ T5-T6 damping moment vs rad/ms
 -56.716524        1.453.264706
 *DEFINE_CURVE_TITLE
 T6-T7 lat moment (kN mm) vs angle (rad)
-       120         0        1.        1.
+      1050         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27841,7 +27841,7 @@ T6-T7 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T6-T7 flex moment (kN mm) vs angle (rad)
-       121         0        1.        1.
+      1051         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -27885,7 +27885,7 @@ T6-T7 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T6-T7 axial moment (kN mm) vs angle (rad)
-       122         0        1.        1.
+      1052         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -27929,12 +27929,12 @@ T6-T7 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T6-T7 damping moment vs rad/ms
-       123         0        1.        1.
+      1055         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          6        36        37         6         6         6
-       120       121       122       123       123       123
+      1050      1051      1052      1055      1055      1055
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -27945,7 +27945,7 @@ T6-T7 damping moment vs rad/ms
 -56.713339        1.429.558824
 *DEFINE_CURVE_TITLE
 T7-T8 lat moment (kN mm) vs angle (rad)
-       124         0        1.        1.
+      1060         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -27989,7 +27989,7 @@ T7-T8 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T7-T8 flex moment (kN mm) vs angle (rad)
-       125         0        1.        1.
+      1061         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -28033,7 +28033,7 @@ T7-T8 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T7-T8 axial moment (kN mm) vs angle (rad)
-       126         0        1.        1.
+      1062         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -28077,12 +28077,12 @@ T7-T8 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T7-T8 damping moment vs rad/ms
-       127         0        1.        1.
+      1065         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          7        37        38         7         7         7
-       124       125       126       127       127       127
+      1060      1061      1062      1065      1065      1065
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28093,7 +28093,7 @@ T7-T8 damping moment vs rad/ms
 -57.096494        1.405.852941
 *DEFINE_CURVE_TITLE
 T8-T9 lat moment (kN mm) vs angle (rad)
-       128         0        1.        1.
+      1070         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -28137,7 +28137,7 @@ T8-T9 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T8-T9 flex moment (kN mm) vs angle (rad)
-       129         0        1.        1.
+      1071         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -28181,7 +28181,7 @@ T8-T9 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T8-T9 axial moment (kN mm) vs angle (rad)
-       130         0        1.        1.
+      1072         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -28225,12 +28225,12 @@ T8-T9 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T8-T9 damping moment vs rad/ms
-       131         0        1.        1.
+      1075         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          8        38        39         8         8         8
-       128       129       130       131       131       131
+      1070      1071      1072      1075      1075      1075
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28241,7 +28241,7 @@ T8-T9 damping moment vs rad/ms
  -57.47965        1.382.147059
 *DEFINE_CURVE_TITLE
 T9-T10 lat moment (kN mm) vs angle (rad)
-       132         0        1.        1.
+      1080         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -28285,7 +28285,7 @@ T9-T10 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T9-T10 flex moment (kN mm) vs angle (rad)
-       133         0        1.        1.
+      1081         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -28329,7 +28329,7 @@ T9-T10 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T9-T10 axial moment (kN mm) vs angle (rad)
-       134         0        1.        1.
+      1082         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -28373,12 +28373,12 @@ T9-T10 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T9-T10 damping moment vs rad/ms
-       135         0        1.        1.
+      1085         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          9        39        40         9         9         9
-       132       133       134       135       135       135
+      1080      1081      1082      1085      1085      1085
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28389,7 +28389,7 @@ T9-T10 damping moment vs rad/ms
 -57.862805        1.358.441176
 *DEFINE_CURVE_TITLE
 T10-T11 lat moment (kN mm) vs angle (rad)
-       136         0        1.        1.
+      1090         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -28433,7 +28433,7 @@ T10-T11 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T10-T11 flex moment (kN mm) vs angle (rad)
-       137         0        1.        1.
+      1091         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -28477,7 +28477,7 @@ T10-T11 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T10-T11 axial moment (kN mm) vs angle (rad)
-       138         0        1.        1.
+      1092         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -28521,12 +28521,12 @@ T10-T11 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T10-T11 damping moment vs rad/ms
-       139         0        1.        1.
+      1095         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         10        40        41        10        10        10
-       136       137       138       139       139       139
+      1090      1091      1092      1095      1095      1095
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28537,7 +28537,7 @@ T10-T11 damping moment vs rad/ms
 -58.245961        1.334.735294
 *DEFINE_CURVE_TITLE
 T11-T12 lat moment (kN mm) vs angle (rad)
-       140         0        1.        1.
+      1100         0        1.        1.
                  -1.        -6422.120463
                -0.95        -5508.018032
                 -0.9        -4685.145818
@@ -28581,7 +28581,7 @@ T11-T12 lat moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T11-T12 flex moment (kN mm) vs angle (rad)
-       141         0        1.        1.
+      1101         0        1.        1.
                  -1.        -8027.650579
                -0.95         -6885.02254
                 -0.9        -5856.432272
@@ -28625,7 +28625,7 @@ T11-T12 flex moment (kN mm) vs angle (rad)
                   1.         6422.120463
 *DEFINE_CURVE_TITLE
 T11-T12 axial moment (kN mm) vs angle (rad)
-       142         0        1.        1.
+      1102         0        1.        1.
                  -1.        -3412.665282
                -0.95        -2927.786396
                 -0.9        -2491.252991
@@ -28669,12 +28669,12 @@ T11-T12 axial moment (kN mm) vs angle (rad)
                   1.         3412.665282
 *DEFINE_CURVE_TITLE
 T11-T12 damping moment vs rad/ms
-       143         0        1.        1.
+      1105         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         11        41        42        11        11        11
-       140       141       142       143       143       143
+      1100      1101      1102      1105      1105      1105
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28685,7 +28685,7 @@ T11-T12 damping moment vs rad/ms
 -58.629116        1.311.029412
 *DEFINE_CURVE_TITLE
 T12-L1 lat moment (kN mm) vs angle (rad)
-       144         0        1.        1.
+      1110         0        1.        1.
                  -1.        -2919.243606
                -0.95        -2504.275861
                 -0.9        -2130.693589
@@ -28729,7 +28729,7 @@ T12-L1 lat moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 T12-L1 flex moment (kN mm) vs angle (rad)
-       145         0        1.        1.
+      1111         0        1.        1.
                  -1.        -3503.092327
                -0.95        -3005.131034
                 -0.9        -2556.832306
@@ -28773,7 +28773,7 @@ T12-L1 flex moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 T12-L1 axial moment (kN mm) vs angle (rad)
-       146         0        1.        1.
+      1112         0        1.        1.
                  -1.        -64206.97046
                -0.95        -55050.84067
                 -0.9        -46809.44646
@@ -28817,12 +28817,12 @@ T12-L1 axial moment (kN mm) vs angle (rad)
                   1.         64206.97046
 *DEFINE_CURVE_TITLE
 T12-L1 damping moment vs rad/ms
-       147         0        1.        1.
+      1115         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         12        42        51        12        12        12
-       144       145       146       147       147       147
+      1110      1111      1112      1115      1115      1115
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28833,7 +28833,7 @@ T12-L1 damping moment vs rad/ms
 -59.150153        1.287.323529
 *DEFINE_CURVE_TITLE
 L1-L2 lat moment (kN mm) vs angle (rad)
-       148         0        1.        1.
+      1120         0        1.        1.
                  -1.        -2919.243606
                -0.95        -2504.275861
                 -0.9        -2130.693589
@@ -28877,7 +28877,7 @@ L1-L2 lat moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L1-L2 flex moment (kN mm) vs angle (rad)
-       149         0        1.        1.
+      1121         0        1.        1.
                  -1.        -3503.092327
                -0.95        -3005.131034
                 -0.9        -2556.832306
@@ -28921,7 +28921,7 @@ L1-L2 flex moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L1-L2 axial moment (kN mm) vs angle (rad)
-       150         0        1.        1.
+      1122         0        1.        1.
                  -1.        -64206.97046
                -0.95        -55050.84067
                 -0.9        -46809.44646
@@ -28965,12 +28965,12 @@ L1-L2 axial moment (kN mm) vs angle (rad)
                   1.         64206.97046
 *DEFINE_CURVE_TITLE
 L1-L2 damping moment vs rad/ms
-       151         0        1.        1.
+      1125         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         13        51        52        13        13        13
-       148       149       150       151       151       151
+      1120      1121      1122      1125      1125      1125
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -28981,7 +28981,7 @@ L1-L2 damping moment vs rad/ms
   -59.8468        1.263.617647
 *DEFINE_CURVE_TITLE
 L2-L3 lat moment (kN mm) vs angle (rad)
-       152         0        1.        1.
+      1130         0        1.        1.
                  -1.        -2919.243606
                -0.95        -2504.275861
                 -0.9        -2130.693589
@@ -29025,7 +29025,7 @@ L2-L3 lat moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L2-L3 flex moment (kN mm) vs angle (rad)
-       153         0        1.        1.
+      1131         0        1.        1.
                  -1.        -3503.092327
                -0.95        -3005.131034
                 -0.9        -2556.832306
@@ -29069,7 +29069,7 @@ L2-L3 flex moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L2-L3 axial moment (kN mm) vs angle (rad)
-       154         0        1.        1.
+      1132         0        1.        1.
                  -1.        -64206.97046
                -0.95        -55050.84067
                 -0.9        -46809.44646
@@ -29113,12 +29113,12 @@ L2-L3 axial moment (kN mm) vs angle (rad)
                   1.         64206.97046
 *DEFINE_CURVE_TITLE
 L2-L3 damping moment vs rad/ms
-       155         0        1.        1.
+      1135         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         14        52        53        14        14        14
-       152       153       154       155       155       155
+      1130      1131      1132      1135      1135      1135
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -29129,7 +29129,7 @@ L2-L3 damping moment vs rad/ms
 -60.543446        1.239.911765
 *DEFINE_CURVE_TITLE
 L3-L4 lat moment (kN mm) vs angle (rad)
-       156         0        1.        1.
+      1140         0        1.        1.
                  -1.        -2919.243606
                -0.95        -2504.275861
                 -0.9        -2130.693589
@@ -29173,7 +29173,7 @@ L3-L4 lat moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L3-L4 flex moment (kN mm) vs angle (rad)
-       157         0        1.        1.
+      1141         0        1.        1.
                  -1.        -3503.092327
                -0.95        -3005.131034
                 -0.9        -2556.832306
@@ -29217,7 +29217,7 @@ L3-L4 flex moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L3-L4 axial moment (kN mm) vs angle (rad)
-       158         0        1.        1.
+      1142         0        1.        1.
                  -1.        -64206.97046
                -0.95        -55050.84067
                 -0.9        -46809.44646
@@ -29261,12 +29261,12 @@ L3-L4 axial moment (kN mm) vs angle (rad)
                   1.         64206.97046
 *DEFINE_CURVE_TITLE
 L3-L4 damping moment vs rad/ms
-       159         0        1.        1.
+      1145         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         15        53        54        15        15        15
-       156       157       158       159       159       159
+      1140      1141      1142      1145      1145      1145
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -29277,7 +29277,7 @@ L3-L4 damping moment vs rad/ms
 -61.240093        1.216.205882
 *DEFINE_CURVE_TITLE
 L4-L5 lat moment (kN mm) vs angle (rad)
-       160         0        1.        1.
+      1150         0        1.        1.
                  -1.        -2919.243606
                -0.95        -2504.275861
                 -0.9        -2130.693589
@@ -29321,7 +29321,7 @@ L4-L5 lat moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L4-L5 flex moment (kN mm) vs angle (rad)
-       161         0        1.        1.
+      1151         0        1.        1.
                  -1.        -3503.092327
                -0.95        -3005.131034
                 -0.9        -2556.832306
@@ -29365,7 +29365,7 @@ L4-L5 flex moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L4-L5 axial moment (kN mm) vs angle (rad)
-       162         0        1.        1.
+      1152         0        1.        1.
                  -1.        -64206.97046
                -0.95        -55050.84067
                 -0.9        -46809.44646
@@ -29409,12 +29409,12 @@ L4-L5 axial moment (kN mm) vs angle (rad)
                   1.         64206.97046
 *DEFINE_CURVE_TITLE
 L4-L5 damping moment vs rad/ms
-       163         0        1.        1.
+      1155         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         16        54        55        16        16        16
-       160       161       162       163       163       163
+      1150      1151      1152      1155      1155      1155
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -29425,7 +29425,7 @@ L4-L5 damping moment vs rad/ms
 -61.936739        1.     192.5
 *DEFINE_CURVE_TITLE
 L5-S1 lat moment (kN mm) vs angle (rad)
-       164         0        1.        1.
+      1160         0        1.        1.
                  -1.        -2919.243606
                -0.95        -2504.275861
                 -0.9        -2130.693589
@@ -29469,7 +29469,7 @@ L5-S1 lat moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L5-S1 flex moment (kN mm) vs angle (rad)
-       165         0        1.        1.
+      1161         0        1.        1.
                  -1.        -3503.092327
                -0.95        -3005.131034
                 -0.9        -2556.832306
@@ -29513,7 +29513,7 @@ L5-S1 flex moment (kN mm) vs angle (rad)
                   1.         2919.243606
 *DEFINE_CURVE_TITLE
 L5-S1 axial moment (kN mm) vs angle (rad)
-       166         0        1.        1.
+      1162         0        1.        1.
                  -1.        -64206.97046
                -0.95        -55050.84067
                 -0.9        -46809.44646
@@ -29557,12 +29557,12 @@ L5-S1 axial moment (kN mm) vs angle (rad)
                   1.         64206.97046
 *DEFINE_CURVE_TITLE
 L5-S1 damping moment vs rad/ms
-       167         0        1.        1.
+      1165         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         17        55        11        17        17        17
-       164       165       166       167       167       167
+      1160      1161      1162      1165      1165      1165
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -29573,7 +29573,7 @@ L5-S1 damping moment vs rad/ms
    -42.455        1.    754.75
 *DEFINE_CURVE_TITLE
 OC-C1 lat moment (kN mm) vs angle (rad)
-       168         0        1.        1.
+      1170         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -29617,7 +29617,7 @@ OC-C1 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 OC-C1 flex moment (kN mm) vs angle (rad)
-       169         0        1.        1.
+      1171         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -29661,7 +29661,7 @@ OC-C1 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 OC-C1 axial moment (kN mm) vs angle (rad)
-       170         0        1.        1.
+      1172         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -29705,12 +29705,12 @@ OC-C1 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 OC-C1 damping moment vs rad/ms
-       171         0        1.        1.
+      1175         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         18         1        21        18        18        18
-       168       169       170       171       171       171
+      1170      1171      1172      1175      1175      1175
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -29721,7 +29721,7 @@ OC-C1 damping moment vs rad/ms
    -45.255        1.733.516667
 *DEFINE_CURVE_TITLE
 C1-C2 lat moment (kN mm) vs angle (rad)
-       172         0        1.        1.
+      1180         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -29765,7 +29765,7 @@ C1-C2 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C1-C2 flex moment (kN mm) vs angle (rad)
-       173         0        1.        1.
+      1181         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -29809,7 +29809,7 @@ C1-C2 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C1-C2 axial moment (kN mm) vs angle (rad)
-       174         0        1.        1.
+      1182         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -29853,12 +29853,12 @@ C1-C2 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C1-C2 damping moment vs rad/ms
-       175         0        1.        1.
+      1185         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         19        21        22        19        19        19
-       172       173       174       175       175       175
+      1180      1181      1182      1185      1185      1185
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -29869,7 +29869,7 @@ C1-C2 damping moment vs rad/ms
    -48.055        1.712.283333
 *DEFINE_CURVE_TITLE
 C2-C3 lat moment (kN mm) vs angle (rad)
-       176         0        1.        1.
+      1190         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -29913,7 +29913,7 @@ C2-C3 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C2-C3 flex moment (kN mm) vs angle (rad)
-       177         0        1.        1.
+      1191         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -29957,7 +29957,7 @@ C2-C3 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C2-C3 axial moment (kN mm) vs angle (rad)
-       178         0        1.        1.
+      1192         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -30001,12 +30001,12 @@ C2-C3 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C2-C3 damping moment vs rad/ms
-       179         0        1.        1.
+      1195         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         20        22        23        20        20        20
-       176       177       178       179       179       179
+      1190      1191      1192      1195      1195      1195
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -30017,7 +30017,7 @@ C2-C3 damping moment vs rad/ms
    -50.855        1.    691.05
 *DEFINE_CURVE_TITLE
 C3-C4 lat moment (kN mm) vs angle (rad)
-       180         0        1.        1.
+      1200         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -30061,7 +30061,7 @@ C3-C4 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C3-C4 flex moment (kN mm) vs angle (rad)
-       181         0        1.        1.
+      1201         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -30105,7 +30105,7 @@ C3-C4 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C3-C4 axial moment (kN mm) vs angle (rad)
-       182         0        1.        1.
+      1202         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -30149,12 +30149,12 @@ C3-C4 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C3-C4 damping moment vs rad/ms
-       183         0        1.        1.
+      1205         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         21        23        24        21        21        21
-       180       181       182       183       183       183
+      1200      1201      1202      1205      1205      1205
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -30165,7 +30165,7 @@ C3-C4 damping moment vs rad/ms
    -53.655        1.669.816667
 *DEFINE_CURVE_TITLE
 C4-C5 lat moment (kN mm) vs angle (rad)
-       184         0        1.        1.
+      1210         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -30209,7 +30209,7 @@ C4-C5 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C4-C5 flex moment (kN mm) vs angle (rad)
-       185         0        1.        1.
+      1211         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -30253,7 +30253,7 @@ C4-C5 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C4-C5 axial moment (kN mm) vs angle (rad)
-       186         0        1.        1.
+      1212         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -30297,12 +30297,12 @@ C4-C5 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C4-C5 damping moment vs rad/ms
-       187         0        1.        1.
+      1215         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         22        24        25        22        22        22
-       184       185       186       187       187       187
+      1210      1211      1212      1215      1215      1215
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -30313,7 +30313,7 @@ C4-C5 damping moment vs rad/ms
    -56.455        1.648.583333
 *DEFINE_CURVE_TITLE
 C5-C6 lat moment (kN mm) vs angle (rad)
-       188         0        1.        1.
+      1220         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -30357,7 +30357,7 @@ C5-C6 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C5-C6 flex moment (kN mm) vs angle (rad)
-       189         0        1.        1.
+      1221         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -30401,7 +30401,7 @@ C5-C6 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C5-C6 axial moment (kN mm) vs angle (rad)
-       190         0        1.        1.
+      1222         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -30445,12 +30445,12 @@ C5-C6 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C5-C6 damping moment vs rad/ms
-       191         0        1.        1.
+      1225         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         23        25        26        23        23        23
-       188       189       190       191       191       191
+      1220      1221      1222      1225      1225      1225
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -30461,7 +30461,7 @@ C5-C6 damping moment vs rad/ms
    -59.255        1.    627.35
 *DEFINE_CURVE_TITLE
 C6-C7 lat moment (kN mm) vs angle (rad)
-       192         0        1.        1.
+      1230         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -30505,7 +30505,7 @@ C6-C7 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C6-C7 flex moment (kN mm) vs angle (rad)
-       193         0        1.        1.
+      1231         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -30549,7 +30549,7 @@ C6-C7 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C6-C7 axial moment (kN mm) vs angle (rad)
-       194         0        1.        1.
+      1232         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -30593,12 +30593,12 @@ C6-C7 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C6-C7 damping moment vs rad/ms
-       195         0        1.        1.
+      1235         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         24        26        27        24        24        24
-       192       193       194       195       195       195
+      1230      1231      1232      1235      1235      1235
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -30609,7 +30609,7 @@ C6-C7 damping moment vs rad/ms
    -63.455        1.     595.5
 *DEFINE_CURVE_TITLE
 C7-T1 lat moment (kN mm) vs angle (rad)
-       196         0        1.        1.
+      1240         0        1.        1.
                  -1.        -280.6977071
                -0.95        -240.9410716
                 -0.9        -205.1416285
@@ -30653,7 +30653,7 @@ C7-T1 lat moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C7-T1 flex moment (kN mm) vs angle (rad)
-       197         0        1.        1.
+      1241         0        1.        1.
                  -1.        -350.8721339
                -0.95        -301.1763396
                 -0.9        -256.4270356
@@ -30697,7 +30697,7 @@ C7-T1 flex moment (kN mm) vs angle (rad)
                   1.         280.6977071
 *DEFINE_CURVE_TITLE
 C7-T1 axial moment (kN mm) vs angle (rad)
-       198         0        1.        1.
+      1242         0        1.        1.
                  -1.        -186.6522327
                -0.95         -160.308833
                 -0.9        -136.5824777
@@ -30741,12 +30741,12 @@ C7-T1 axial moment (kN mm) vs angle (rad)
                   1.         186.6522327
 *DEFINE_CURVE_TITLE
 C7-T1 damping moment vs rad/ms
-       199         0        1.        1.
+      1245         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         25        27        31        25        25        25
-       196       197       198       199       199       199
+      1240      1241      1242      1245      1245      1245
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -30757,7 +30757,7 @@ C7-T1 damping moment vs rad/ms
         0.       85.     96.25
 *DEFINE_CURVE_TITLE
 HIP_L lat moment (kN mm) vs angle (rad)
-       200         0        1.        1.
+      1250         0        1.        1.
                  -1.        -87.11587829
                -0.95        -74.78360115
                 -0.9        -63.67847527
@@ -30801,7 +30801,7 @@ HIP_L lat moment (kN mm) vs angle (rad)
                   1.         87.11587829
 *DEFINE_CURVE_TITLE
 HIP_L flex moment (kN mm) vs angle (rad)
-       201         0        1.        1.
+      1251         0        1.        1.
                  -1.        -26.21185224
                -0.95        -22.56601181
                 -0.9        -19.27944028
@@ -30845,7 +30845,7 @@ HIP_L flex moment (kN mm) vs angle (rad)
                   1.         26.21185224
 *DEFINE_CURVE_TITLE
 HIP_L axial moment (kN mm) vs angle (rad)
-       202         0        1.        1.
+      1252         0        1.        1.
                  -1.        -57.72666754
                -0.95        -49.58602658
                 -0.9        -42.25374063
@@ -30889,12 +30889,12 @@ HIP_L axial moment (kN mm) vs angle (rad)
                   1.         57.72666754
 *DEFINE_CURVE_TITLE
 HIP_L damping moment vs rad/ms
-       203         0        1.        1.
+      1255         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         26        11       108        26        26        26
-       200       201       202       203       203       203
+      1250      1251      1252      1255      1255      1255
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -30905,7 +30905,7 @@ HIP_L damping moment vs rad/ms
     428.75      98.5     96.25
 *DEFINE_CURVE_TITLE
 KNEE_L flex moment (kN mm) vs angle (rad)
-       204         0        1.        1.
+      1261         0        1.        1.
                  -1.        -28.33745678
                -0.95        -24.38845201
                 -0.9          -20.829006
@@ -30949,12 +30949,12 @@ KNEE_L flex moment (kN mm) vs angle (rad)
                   1.         28.33745678
 *DEFINE_CURVE_TITLE
 KNEE_L damping moment vs rad/ms
-       205         0        1.        1.
+      1265         0        1.        1.
                 -10.              -3000.
                  10.               3000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         27       108       110        27        27        27
-         0       204         0         0       205         0
+         0      1261         0         0      1265         0
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -30965,7 +30965,7 @@ KNEE_L damping moment vs rad/ms
     428.75      98.5     -339.
 *DEFINE_CURVE_TITLE
 ANKLE_L flex moment (kN mm) vs angle (rad)
-       206         0        1.        1.
+      1271         0        1.        1.
                  -1.        -67.01575176
                -0.95        -57.55025517
                 -0.9        -49.02548304
@@ -31009,12 +31009,12 @@ ANKLE_L flex moment (kN mm) vs angle (rad)
                   1.         67.01575176
 *DEFINE_CURVE_TITLE
 ANKLE_L damping moment vs rad/ms
-       207         0        1.        1.
+      1275         0        1.        1.
                 -10.              -2000.
                  10.               2000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         28       110       112        28        28        28
-         0       206         0         0       207         0
+         0      1271         0         0      1275         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -31025,7 +31025,7 @@ ANKLE_L damping moment vs rad/ms
 0.67236146    201.75      543.
 *DEFINE_CURVE_TITLE
 SHOULDER_L lat moment (kN mm) vs angle (rad)
-       208         0        1.        1.
+      1280         0        1.        1.
                  -1.        -8.751968971
                -0.95        -7.550031896
                 -0.9         -6.46568538
@@ -31069,7 +31069,7 @@ SHOULDER_L lat moment (kN mm) vs angle (rad)
                   1.         8.751968971
 *DEFINE_CURVE_TITLE
 SHOULDER_L flex moment (kN mm) vs angle (rad)
-       209         0        1.        1.
+      1281         0        1.        1.
                  -1.        -8.751968971
                -0.95        -7.550031896
                 -0.9         -6.46568538
@@ -31113,7 +31113,7 @@ SHOULDER_L flex moment (kN mm) vs angle (rad)
                   1.         8.751968971
 *DEFINE_CURVE_TITLE
 SHOULDER_L axial moment (kN mm) vs angle (rad)
-       210         0        1.        1.
+      1282         0        1.        1.
                  -1.        -4.398011822
                -0.95        -3.817057886
                 -0.9        -3.291650618
@@ -31157,12 +31157,12 @@ SHOULDER_L axial moment (kN mm) vs angle (rad)
                   1.         4.398011822
 *DEFINE_CURVE_TITLE
 SHOULDER_L damping moment vs rad/ms
-       211         0        1.        1.
+      1285         0        1.        1.
                 -10.              -2000.
                  10.               2000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         29        31       102        29        29        29
-       208       209       210       211       211       211
+      1280      1281      1282      1285      1285      1285
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -31173,7 +31173,7 @@ SHOULDER_L damping moment vs rad/ms
 0.67236146    201.75     217.5
 *DEFINE_CURVE_TITLE
 ELBOW_L flex moment (kN mm) vs angle (rad)
-       212         0        1.        1.
+      1291         0        1.        1.
                  -1.        -14.16872839
                -0.95          -12.194226
                 -0.9          -10.414503
@@ -31217,12 +31217,12 @@ ELBOW_L flex moment (kN mm) vs angle (rad)
                   1.         14.16872839
 *DEFINE_CURVE_TITLE
 ELBOW_L damping moment vs rad/ms
-       213         0        1.        1.
+      1295         0        1.        1.
                 -10.              -1000.
                  10.               1000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         30       102       104        30        30        30
-         0       212         0         0       213         0
+         0      1291         0         0      1295         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -31233,7 +31233,7 @@ ELBOW_L damping moment vs rad/ms
 256.172361    201.75     217.5
 *DEFINE_CURVE_TITLE
 WRIST_L lat moment (kN mm) vs angle (rad)
-       214         0        1.        1.
+      1300         0        1.        1.
                  -1.        -20.10472553
                -0.95        -17.26507655
                 -0.9        -14.70764491
@@ -31277,7 +31277,7 @@ WRIST_L lat moment (kN mm) vs angle (rad)
                   1.         20.10472553
 *DEFINE_CURVE_TITLE
 WRIST_L flex moment (kN mm) vs angle (rad)
-       215         0        1.        1.
+      1301         0        1.        1.
                  -1.        -8.501237035
                -0.95        -7.316535603
                 -0.9        -6.248701799
@@ -31321,7 +31321,7 @@ WRIST_L flex moment (kN mm) vs angle (rad)
                   1.         8.501237035
 *DEFINE_CURVE_TITLE
 WRIST_L axial moment (kN mm) vs angle (rad)
-       216         0        1.        1.
+      1302         0        1.        1.
                  -1.         -5.56231596
                -0.95        -4.796778146
                 -0.9        -4.106228335
@@ -31365,12 +31365,12 @@ WRIST_L axial moment (kN mm) vs angle (rad)
                   1.          5.56231596
 *DEFINE_CURVE_TITLE
 WRIST_L damping moment vs rad/ms
-       217         0        1.        1.
+      1305         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         31       104       106        31        31        31
-       214       215       216       217       217       217
+      1300      1301      1302      1305      1305      1305
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -31381,7 +31381,7 @@ WRIST_L damping moment vs rad/ms
         0.      -83.     96.25
 *DEFINE_CURVE_TITLE
 HIP_R lat moment (kN mm) vs angle (rad)
-       218         0        1.        1.
+      1310         0        1.        1.
                  -1.        -87.11587829
                -0.95        -74.78360115
                 -0.9        -63.67847527
@@ -31425,7 +31425,7 @@ HIP_R lat moment (kN mm) vs angle (rad)
                   1.         87.11587829
 *DEFINE_CURVE_TITLE
 HIP_R flex moment (kN mm) vs angle (rad)
-       219         0        1.        1.
+      1311         0        1.        1.
                  -1.        -26.21185224
                -0.95        -22.56601181
                 -0.9        -19.27944028
@@ -31469,7 +31469,7 @@ HIP_R flex moment (kN mm) vs angle (rad)
                   1.         26.21185224
 *DEFINE_CURVE_TITLE
 HIP_R axial moment (kN mm) vs angle (rad)
-       220         0        1.        1.
+      1312         0        1.        1.
                  -1.        -57.72666754
                -0.95        -49.58602658
                 -0.9        -42.25374063
@@ -31513,12 +31513,12 @@ HIP_R axial moment (kN mm) vs angle (rad)
                   1.         57.72666754
 *DEFINE_CURVE_TITLE
 HIP_R damping moment vs rad/ms
-       221         0        1.        1.
+      1315         0        1.        1.
                 -10.              -5000.
                  10.               5000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         32        11       208        32        32        32
-       218       219       220       221       221       221
+      1310      1311      1312      1315      1315      1315
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -31529,7 +31529,7 @@ HIP_R damping moment vs rad/ms
     428.75     -96.5     96.25
 *DEFINE_CURVE_TITLE
 KNEE_R flex moment (kN mm) vs angle (rad)
-       222         0        1.        1.
+      1321         0        1.        1.
                  -1.        -28.33745678
                -0.95        -24.38845201
                 -0.9          -20.829006
@@ -31573,12 +31573,12 @@ KNEE_R flex moment (kN mm) vs angle (rad)
                   1.         28.33745678
 *DEFINE_CURVE_TITLE
 KNEE_R damping moment vs rad/ms
-       223         0        1.        1.
+      1325         0        1.        1.
                 -10.              -3000.
                  10.               3000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         33       208       210        33        33        33
-         0       222         0         0       223         0
+         0      1321         0         0      1325         0
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -31589,7 +31589,7 @@ KNEE_R damping moment vs rad/ms
     428.75     -96.5     -339.
 *DEFINE_CURVE_TITLE
 ANKLE_R flex moment (kN mm) vs angle (rad)
-       224         0        1.        1.
+      1331         0        1.        1.
                  -1.        -67.01575176
                -0.95        -57.55025517
                 -0.9        -49.02548304
@@ -31633,12 +31633,12 @@ ANKLE_R flex moment (kN mm) vs angle (rad)
                   1.         67.01575176
 *DEFINE_CURVE_TITLE
 ANKLE_R damping moment vs rad/ms
-       225         0        1.        1.
+      1335         0        1.        1.
                 -10.              -2000.
                  10.               2000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         34       210       212        34        34        34
-         0       224         0         0       225         0
+         0      1331         0         0      1335         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -31649,7 +31649,7 @@ ANKLE_R damping moment vs rad/ms
 0.67236146   -199.75      543.
 *DEFINE_CURVE_TITLE
 SHOULDER_R lat moment (kN mm) vs angle (rad)
-       226         0        1.        1.
+      1340         0        1.        1.
                  -1.        -8.751968971
                -0.95        -7.550031896
                 -0.9         -6.46568538
@@ -31693,7 +31693,7 @@ SHOULDER_R lat moment (kN mm) vs angle (rad)
                   1.         8.751968971
 *DEFINE_CURVE_TITLE
 SHOULDER_R flex moment (kN mm) vs angle (rad)
-       227         0        1.        1.
+      1341         0        1.        1.
                  -1.        -8.751968971
                -0.95        -7.550031896
                 -0.9         -6.46568538
@@ -31737,7 +31737,7 @@ SHOULDER_R flex moment (kN mm) vs angle (rad)
                   1.         8.751968971
 *DEFINE_CURVE_TITLE
 SHOULDER_R axial moment (kN mm) vs angle (rad)
-       228         0        1.        1.
+      1342         0        1.        1.
                  -1.        -4.398011822
                -0.95        -3.817057886
                 -0.9        -3.291650618
@@ -31781,12 +31781,12 @@ SHOULDER_R axial moment (kN mm) vs angle (rad)
                   1.         4.398011822
 *DEFINE_CURVE_TITLE
 SHOULDER_R damping moment vs rad/ms
-       229         0        1.        1.
+      1345         0        1.        1.
                 -10.              -2000.
                  10.               2000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         35        31       202        35        35        35
-       226       227       228       229       229       229
+      1340      1341      1342      1345      1345      1345
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -31797,7 +31797,7 @@ SHOULDER_R damping moment vs rad/ms
 0.67236146   -199.75     217.5
 *DEFINE_CURVE_TITLE
 ELBOW_R flex moment (kN mm) vs angle (rad)
-       230         0        1.        1.
+      1351         0        1.        1.
                  -1.        -14.16872839
                -0.95          -12.194226
                 -0.9          -10.414503
@@ -31841,12 +31841,12 @@ ELBOW_R flex moment (kN mm) vs angle (rad)
                   1.         14.16872839
 *DEFINE_CURVE_TITLE
 ELBOW_R damping moment vs rad/ms
-       231         0        1.        1.
+      1355         0        1.        1.
                 -10.              -1000.
                  10.               1000.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         36       202       204        36        36        36
-         0       230         0         0       231         0
+         0      1351         0         0      1355         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -31857,7 +31857,7 @@ ELBOW_R damping moment vs rad/ms
 256.172361   -199.75     217.5
 *DEFINE_CURVE_TITLE
 WRIST_R lat moment (kN mm) vs angle (rad)
-       232         0        1.        1.
+      1360         0        1.        1.
                  -1.        -20.10472553
                -0.95        -17.26507655
                 -0.9        -14.70764491
@@ -31901,7 +31901,7 @@ WRIST_R lat moment (kN mm) vs angle (rad)
                   1.         20.10472553
 *DEFINE_CURVE_TITLE
 WRIST_R flex moment (kN mm) vs angle (rad)
-       233         0        1.        1.
+      1361         0        1.        1.
                  -1.        -8.501237035
                -0.95        -7.316535603
                 -0.9        -6.248701799
@@ -31945,7 +31945,7 @@ WRIST_R flex moment (kN mm) vs angle (rad)
                   1.         8.501237035
 *DEFINE_CURVE_TITLE
 WRIST_R axial moment (kN mm) vs angle (rad)
-       234         0        1.        1.
+      1362         0        1.        1.
                  -1.         -5.56231596
                -0.95        -4.796778146
                 -0.9        -4.106228335
@@ -31989,12 +31989,12 @@ WRIST_R axial moment (kN mm) vs angle (rad)
                   1.          5.56231596
 *DEFINE_CURVE_TITLE
 WRIST_R damping moment vs rad/ms
-       235         0        1.        1.
+      1365         0        1.        1.
                 -10.               -500.
                  10.                500.
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         37       204       206        37        37        37
-       232       233       234       235       235       235
+      1360      1361      1362      1365      1365      1365
 
 
 *MAT_MUSCLE_TITLE
@@ -32696,12 +32696,12 @@ OBLIQUUS_INTERNUS_2_R
  1000068    1068   13764   13765
  1000069    1069   13766   13767
  1000070    1070   13768   13769
- 1000071    1071   13770    5625
- 1000072    1072   13771    4580
+ 1000071    1071   13770    5384
+ 1000072    1072   13771    4757
  1000073    1073   13772    4137
  1000074    1074   13773    3301
- 1000075    1075   13774    3326
- 1000076    1076   13775    2883
+ 1000075    1075   13774    4130
+ 1000076    1076   13775    3301
  1000077    1077   13776   13777
  1000078    1078   13778   13779
  1000079    1079   13780   13781
@@ -32724,12 +32724,12 @@ OBLIQUUS_INTERNUS_2_R
  1000096    1096   13814   13815
  1000097    1097   13816   13817
  1000098    1098   13818   13819
- 1000099    1099   13820    5623
- 1000100    1100   13821    4578
+ 1000099    1099   13820    5382
+ 1000100    1100   13821    4755
  1000101    1101   13822    4121
  1000102    1102   13823    3285
- 1000103    1103   13824    3324
- 1000104    1104   13825    2867
+ 1000103    1103   13824    4128
+ 1000104    1104   13825    3285
 *DATABASE_HISTORY_NODE_ID
       4338STERNUM_LOWER lower sternum (rib 8 level)
       5174STERNUM_MID mid sternum (rib 6 level)

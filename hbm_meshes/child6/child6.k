@@ -18247,7 +18247,7 @@ extra nodes of FOOT_R
 -39.898496        1.    365.24
 *DEFINE_CURVE_TITLE
 T1-T2 lat moment (kN mm) vs angle (rad)
-       100         0        1.        1.
+      1000         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -18291,7 +18291,7 @@ T1-T2 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T1-T2 flex moment (kN mm) vs angle (rad)
-       101         0        1.        1.
+      1001         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -18335,7 +18335,7 @@ T1-T2 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T1-T2 axial moment (kN mm) vs angle (rad)
-       102         0        1.        1.
+      1002         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -18379,12 +18379,12 @@ T1-T2 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T1-T2 damping moment vs rad/ms
-       103         0        1.        1.
+      1005         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          1        31        32         1         1         1
-       100       101       102       103       103       103
+      1000      1001      1002      1005      1005      1005
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -18395,7 +18395,7 @@ T1-T2 damping moment vs rad/ms
 -38.883791        1.    349.88
 *DEFINE_CURVE_TITLE
 T2-T3 lat moment (kN mm) vs angle (rad)
-       104         0        1.        1.
+      1010         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -18439,7 +18439,7 @@ T2-T3 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T2-T3 flex moment (kN mm) vs angle (rad)
-       105         0        1.        1.
+      1011         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -18483,7 +18483,7 @@ T2-T3 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T2-T3 axial moment (kN mm) vs angle (rad)
-       106         0        1.        1.
+      1012         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -18527,12 +18527,12 @@ T2-T3 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T2-T3 damping moment vs rad/ms
-       107         0        1.        1.
+      1015         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          2        32        33         2         2         2
-       104       105       106       107       107       107
+      1010      1011      1012      1015      1015      1015
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -18543,7 +18543,7 @@ T2-T3 damping moment vs rad/ms
 -38.035914        1.    334.52
 *DEFINE_CURVE_TITLE
 T3-T4 lat moment (kN mm) vs angle (rad)
-       108         0        1.        1.
+      1020         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -18587,7 +18587,7 @@ T3-T4 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T3-T4 flex moment (kN mm) vs angle (rad)
-       109         0        1.        1.
+      1021         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -18631,7 +18631,7 @@ T3-T4 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T3-T4 axial moment (kN mm) vs angle (rad)
-       110         0        1.        1.
+      1022         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -18675,12 +18675,12 @@ T3-T4 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T3-T4 damping moment vs rad/ms
-       111         0        1.        1.
+      1025         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          3        33        34         3         3         3
-       108       109       110       111       111       111
+      1020      1021      1022      1025      1025      1025
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -18691,7 +18691,7 @@ T3-T4 damping moment vs rad/ms
 -37.340718        1.    319.16
 *DEFINE_CURVE_TITLE
 T4-T5 lat moment (kN mm) vs angle (rad)
-       112         0        1.        1.
+      1030         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -18735,7 +18735,7 @@ T4-T5 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T4-T5 flex moment (kN mm) vs angle (rad)
-       113         0        1.        1.
+      1031         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -18779,7 +18779,7 @@ T4-T5 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T4-T5 axial moment (kN mm) vs angle (rad)
-       114         0        1.        1.
+      1032         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -18823,12 +18823,12 @@ T4-T5 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T4-T5 damping moment vs rad/ms
-       115         0        1.        1.
+      1035         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          4        34        35         4         4         4
-       112       113       114       115       115       115
+      1030      1031      1032      1035      1035      1035
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -18839,7 +18839,7 @@ T4-T5 damping moment vs rad/ms
 -36.645523        1.     303.8
 *DEFINE_CURVE_TITLE
 T5-T6 lat moment (kN mm) vs angle (rad)
-       116         0        1.        1.
+      1040         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -18883,7 +18883,7 @@ T5-T6 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T5-T6 flex moment (kN mm) vs angle (rad)
-       117         0        1.        1.
+      1041         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -18927,7 +18927,7 @@ T5-T6 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T5-T6 axial moment (kN mm) vs angle (rad)
-       118         0        1.        1.
+      1042         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -18971,12 +18971,12 @@ T5-T6 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T5-T6 damping moment vs rad/ms
-       119         0        1.        1.
+      1045         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          5        35        36         5         5         5
-       116       117       118       119       119       119
+      1040      1041      1042      1045      1045      1045
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -18987,7 +18987,7 @@ T5-T6 damping moment vs rad/ms
 -35.950328        1.    288.44
 *DEFINE_CURVE_TITLE
 T6-T7 lat moment (kN mm) vs angle (rad)
-       120         0        1.        1.
+      1050         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -19031,7 +19031,7 @@ T6-T7 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T6-T7 flex moment (kN mm) vs angle (rad)
-       121         0        1.        1.
+      1051         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -19075,7 +19075,7 @@ T6-T7 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T6-T7 axial moment (kN mm) vs angle (rad)
-       122         0        1.        1.
+      1052         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -19119,12 +19119,12 @@ T6-T7 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T6-T7 damping moment vs rad/ms
-       123         0        1.        1.
+      1055         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          6        36        37         6         6         6
-       120       121       122       123       123       123
+      1050      1051      1052      1055      1055      1055
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -19135,7 +19135,7 @@ T6-T7 damping moment vs rad/ms
 -36.022358        1.    273.08
 *DEFINE_CURVE_TITLE
 T7-T8 lat moment (kN mm) vs angle (rad)
-       124         0        1.        1.
+      1060         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -19179,7 +19179,7 @@ T7-T8 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T7-T8 flex moment (kN mm) vs angle (rad)
-       125         0        1.        1.
+      1061         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -19223,7 +19223,7 @@ T7-T8 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T7-T8 axial moment (kN mm) vs angle (rad)
-       126         0        1.        1.
+      1062         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -19267,12 +19267,12 @@ T7-T8 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T7-T8 damping moment vs rad/ms
-       127         0        1.        1.
+      1065         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          7        37        38         7         7         7
-       124       125       126       127       127       127
+      1060      1061      1062      1065      1065      1065
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -19283,7 +19283,7 @@ T7-T8 damping moment vs rad/ms
 -36.279838        1.    257.72
 *DEFINE_CURVE_TITLE
 T8-T9 lat moment (kN mm) vs angle (rad)
-       128         0        1.        1.
+      1070         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -19327,7 +19327,7 @@ T8-T9 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T8-T9 flex moment (kN mm) vs angle (rad)
-       129         0        1.        1.
+      1071         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -19371,7 +19371,7 @@ T8-T9 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T8-T9 axial moment (kN mm) vs angle (rad)
-       130         0        1.        1.
+      1072         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -19415,12 +19415,12 @@ T8-T9 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T8-T9 damping moment vs rad/ms
-       131         0        1.        1.
+      1075         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          8        38        39         8         8         8
-       128       129       130       131       131       131
+      1070      1071      1072      1075      1075      1075
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -19431,7 +19431,7 @@ T8-T9 damping moment vs rad/ms
 -36.537318        1.    242.36
 *DEFINE_CURVE_TITLE
 T9-T10 lat moment (kN mm) vs angle (rad)
-       132         0        1.        1.
+      1080         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -19475,7 +19475,7 @@ T9-T10 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T9-T10 flex moment (kN mm) vs angle (rad)
-       133         0        1.        1.
+      1081         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -19519,7 +19519,7 @@ T9-T10 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T9-T10 axial moment (kN mm) vs angle (rad)
-       134         0        1.        1.
+      1082         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -19563,12 +19563,12 @@ T9-T10 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T9-T10 damping moment vs rad/ms
-       135         0        1.        1.
+      1085         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
          9        39        40         9         9         9
-       132       133       134       135       135       135
+      1080      1081      1082      1085      1085      1085
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -19579,7 +19579,7 @@ T9-T10 damping moment vs rad/ms
 -36.794798        1.      227.
 *DEFINE_CURVE_TITLE
 T10-T11 lat moment (kN mm) vs angle (rad)
-       136         0        1.        1.
+      1090         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -19623,7 +19623,7 @@ T10-T11 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T10-T11 flex moment (kN mm) vs angle (rad)
-       137         0        1.        1.
+      1091         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -19667,7 +19667,7 @@ T10-T11 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T10-T11 axial moment (kN mm) vs angle (rad)
-       138         0        1.        1.
+      1092         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -19711,12 +19711,12 @@ T10-T11 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T10-T11 damping moment vs rad/ms
-       139         0        1.        1.
+      1095         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         10        40        41        10        10        10
-       136       137       138       139       139       139
+      1090      1091      1092      1095      1095      1095
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -19727,7 +19727,7 @@ T10-T11 damping moment vs rad/ms
 -37.052277        1.    211.64
 *DEFINE_CURVE_TITLE
 T11-T12 lat moment (kN mm) vs angle (rad)
-       140         0        1.        1.
+      1100         0        1.        1.
                  -1.         -1870.41626
                -0.95        -1604.187674
                 -0.9        -1364.529514
@@ -19771,7 +19771,7 @@ T11-T12 lat moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T11-T12 flex moment (kN mm) vs angle (rad)
-       141         0        1.        1.
+      1101         0        1.        1.
                  -1.        -2338.020325
                -0.95        -2005.234592
                 -0.9        -1705.661893
@@ -19815,7 +19815,7 @@ T11-T12 flex moment (kN mm) vs angle (rad)
                   1.          1870.41626
 *DEFINE_CURVE_TITLE
 T11-T12 axial moment (kN mm) vs angle (rad)
-       142         0        1.        1.
+      1102         0        1.        1.
                  -1.        -993.9247745
                -0.95        -852.7057865
                 -0.9        -725.5672216
@@ -19859,12 +19859,12 @@ T11-T12 axial moment (kN mm) vs angle (rad)
                   1.         993.9247745
 *DEFINE_CURVE_TITLE
 T11-T12 damping moment vs rad/ms
-       143         0        1.        1.
+      1105         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         11        41        42        11        11        11
-       140       141       142       143       143       143
+      1100      1101      1102      1105      1105      1105
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -19875,7 +19875,7 @@ T11-T12 damping moment vs rad/ms
 -37.309757        1.    196.28
 *DEFINE_CURVE_TITLE
 T12-L1 lat moment (kN mm) vs angle (rad)
-       144         0        1.        1.
+      1110         0        1.        1.
                  -1.        -850.2177338
                -0.95        -729.3600793
                 -0.9        -620.5557737
@@ -19919,7 +19919,7 @@ T12-L1 lat moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 T12-L1 flex moment (kN mm) vs angle (rad)
-       145         0        1.        1.
+      1111         0        1.        1.
                  -1.        -1020.261281
                -0.95        -875.2320952
                 -0.9        -744.6669284
@@ -19963,7 +19963,7 @@ T12-L1 flex moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 T12-L1 axial moment (kN mm) vs angle (rad)
-       146         0        1.        1.
+      1112         0        1.        1.
                  -1.        -18700.01695
                -0.95        -16033.33169
                 -0.9        -13633.05941
@@ -20007,12 +20007,12 @@ T12-L1 axial moment (kN mm) vs angle (rad)
                   1.         18700.01695
 *DEFINE_CURVE_TITLE
 T12-L1 damping moment vs rad/ms
-       147         0        1.        1.
+      1115         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         12        42        51        12        12        12
-       144       145       146       147       147       147
+      1110      1111      1112      1115      1115      1115
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20023,7 +20023,7 @@ T12-L1 damping moment vs rad/ms
 -37.695885        1.    180.92
 *DEFINE_CURVE_TITLE
 L1-L2 lat moment (kN mm) vs angle (rad)
-       148         0        1.        1.
+      1120         0        1.        1.
                  -1.        -850.2177338
                -0.95        -729.3600793
                 -0.9        -620.5557737
@@ -20067,7 +20067,7 @@ L1-L2 lat moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L1-L2 flex moment (kN mm) vs angle (rad)
-       149         0        1.        1.
+      1121         0        1.        1.
                  -1.        -1020.261281
                -0.95        -875.2320952
                 -0.9        -744.6669284
@@ -20111,7 +20111,7 @@ L1-L2 flex moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L1-L2 axial moment (kN mm) vs angle (rad)
-       150         0        1.        1.
+      1122         0        1.        1.
                  -1.        -18700.01695
                -0.95        -16033.33169
                 -0.9        -13633.05941
@@ -20155,12 +20155,12 @@ L1-L2 axial moment (kN mm) vs angle (rad)
                   1.         18700.01695
 *DEFINE_CURVE_TITLE
 L1-L2 damping moment vs rad/ms
-       151         0        1.        1.
+      1125         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         13        51        52        13        13        13
-       148       149       150       151       151       151
+      1120      1121      1122      1125      1125      1125
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20171,7 +20171,7 @@ L1-L2 damping moment vs rad/ms
  -38.16403        1.    165.56
 *DEFINE_CURVE_TITLE
 L2-L3 lat moment (kN mm) vs angle (rad)
-       152         0        1.        1.
+      1130         0        1.        1.
                  -1.        -850.2177338
                -0.95        -729.3600793
                 -0.9        -620.5557737
@@ -20215,7 +20215,7 @@ L2-L3 lat moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L2-L3 flex moment (kN mm) vs angle (rad)
-       153         0        1.        1.
+      1131         0        1.        1.
                  -1.        -1020.261281
                -0.95        -875.2320952
                 -0.9        -744.6669284
@@ -20259,7 +20259,7 @@ L2-L3 flex moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L2-L3 axial moment (kN mm) vs angle (rad)
-       154         0        1.        1.
+      1132         0        1.        1.
                  -1.        -18700.01695
                -0.95        -16033.33169
                 -0.9        -13633.05941
@@ -20303,12 +20303,12 @@ L2-L3 axial moment (kN mm) vs angle (rad)
                   1.         18700.01695
 *DEFINE_CURVE_TITLE
 L2-L3 damping moment vs rad/ms
-       155         0        1.        1.
+      1135         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         14        52        53        14        14        14
-       152       153       154       155       155       155
+      1130      1131      1132      1135      1135      1135
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20319,7 +20319,7 @@ L2-L3 damping moment vs rad/ms
 -38.632176        1.     150.2
 *DEFINE_CURVE_TITLE
 L3-L4 lat moment (kN mm) vs angle (rad)
-       156         0        1.        1.
+      1140         0        1.        1.
                  -1.        -850.2177338
                -0.95        -729.3600793
                 -0.9        -620.5557737
@@ -20363,7 +20363,7 @@ L3-L4 lat moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L3-L4 flex moment (kN mm) vs angle (rad)
-       157         0        1.        1.
+      1141         0        1.        1.
                  -1.        -1020.261281
                -0.95        -875.2320952
                 -0.9        -744.6669284
@@ -20407,7 +20407,7 @@ L3-L4 flex moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L3-L4 axial moment (kN mm) vs angle (rad)
-       158         0        1.        1.
+      1142         0        1.        1.
                  -1.        -18700.01695
                -0.95        -16033.33169
                 -0.9        -13633.05941
@@ -20451,12 +20451,12 @@ L3-L4 axial moment (kN mm) vs angle (rad)
                   1.         18700.01695
 *DEFINE_CURVE_TITLE
 L3-L4 damping moment vs rad/ms
-       159         0        1.        1.
+      1145         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         15        53        54        15        15        15
-       156       157       158       159       159       159
+      1140      1141      1142      1145      1145      1145
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20467,7 +20467,7 @@ L3-L4 damping moment vs rad/ms
 -39.100321        1.    134.84
 *DEFINE_CURVE_TITLE
 L4-L5 lat moment (kN mm) vs angle (rad)
-       160         0        1.        1.
+      1150         0        1.        1.
                  -1.        -850.2177338
                -0.95        -729.3600793
                 -0.9        -620.5557737
@@ -20511,7 +20511,7 @@ L4-L5 lat moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L4-L5 flex moment (kN mm) vs angle (rad)
-       161         0        1.        1.
+      1151         0        1.        1.
                  -1.        -1020.261281
                -0.95        -875.2320952
                 -0.9        -744.6669284
@@ -20555,7 +20555,7 @@ L4-L5 flex moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L4-L5 axial moment (kN mm) vs angle (rad)
-       162         0        1.        1.
+      1152         0        1.        1.
                  -1.        -18700.01695
                -0.95        -16033.33169
                 -0.9        -13633.05941
@@ -20599,12 +20599,12 @@ L4-L5 axial moment (kN mm) vs angle (rad)
                   1.         18700.01695
 *DEFINE_CURVE_TITLE
 L4-L5 damping moment vs rad/ms
-       163         0        1.        1.
+      1155         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         16        54        55        16        16        16
-       160       161       162       163       163       163
+      1150      1151      1152      1155      1155      1155
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20615,7 +20615,7 @@ L4-L5 damping moment vs rad/ms
 -39.568466        1.    119.48
 *DEFINE_CURVE_TITLE
 L5-S1 lat moment (kN mm) vs angle (rad)
-       164         0        1.        1.
+      1160         0        1.        1.
                  -1.        -850.2177338
                -0.95        -729.3600793
                 -0.9        -620.5557737
@@ -20659,7 +20659,7 @@ L5-S1 lat moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L5-S1 flex moment (kN mm) vs angle (rad)
-       165         0        1.        1.
+      1161         0        1.        1.
                  -1.        -1020.261281
                -0.95        -875.2320952
                 -0.9        -744.6669284
@@ -20703,7 +20703,7 @@ L5-S1 flex moment (kN mm) vs angle (rad)
                   1.         850.2177338
 *DEFINE_CURVE_TITLE
 L5-S1 axial moment (kN mm) vs angle (rad)
-       166         0        1.        1.
+      1162         0        1.        1.
                  -1.        -18700.01695
                -0.95        -16033.33169
                 -0.9        -13633.05941
@@ -20747,12 +20747,12 @@ L5-S1 axial moment (kN mm) vs angle (rad)
                   1.         18700.01695
 *DEFINE_CURVE_TITLE
 L5-S1 damping moment vs rad/ms
-       167         0        1.        1.
+      1165         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         17        55        11        17        17        17
-       164       165       166       167       167       167
+      1160      1161      1162      1165      1165      1165
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20763,7 +20763,7 @@ L5-S1 damping moment vs rad/ms
   -26.9932        1.    491.96
 *DEFINE_CURVE_TITLE
 OC-C1 lat moment (kN mm) vs angle (rad)
-       168         0        1.        1.
+      1170         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -20807,7 +20807,7 @@ OC-C1 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 OC-C1 flex moment (kN mm) vs angle (rad)
-       169         0        1.        1.
+      1171         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -20851,7 +20851,7 @@ OC-C1 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 OC-C1 axial moment (kN mm) vs angle (rad)
-       170         0        1.        1.
+      1172         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -20895,12 +20895,12 @@ OC-C1 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 OC-C1 damping moment vs rad/ms
-       171         0        1.        1.
+      1175         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         18         1        21        18        18        18
-       168       169       170       171       171       171
+      1170      1171      1172      1175      1175      1175
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -20911,7 +20911,7 @@ OC-C1 damping moment vs rad/ms
   -28.8492        1.   477.112
 *DEFINE_CURVE_TITLE
 C1-C2 lat moment (kN mm) vs angle (rad)
-       172         0        1.        1.
+      1180         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -20955,7 +20955,7 @@ C1-C2 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C1-C2 flex moment (kN mm) vs angle (rad)
-       173         0        1.        1.
+      1181         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -20999,7 +20999,7 @@ C1-C2 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C1-C2 axial moment (kN mm) vs angle (rad)
-       174         0        1.        1.
+      1182         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21043,12 +21043,12 @@ C1-C2 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C1-C2 damping moment vs rad/ms
-       175         0        1.        1.
+      1185         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         19        21        22        19        19        19
-       172       173       174       175       175       175
+      1180      1181      1182      1185      1185      1185
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21059,7 +21059,7 @@ C1-C2 damping moment vs rad/ms
   -30.7052        1.   462.264
 *DEFINE_CURVE_TITLE
 C2-C3 lat moment (kN mm) vs angle (rad)
-       176         0        1.        1.
+      1190         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -21103,7 +21103,7 @@ C2-C3 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C2-C3 flex moment (kN mm) vs angle (rad)
-       177         0        1.        1.
+      1191         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -21147,7 +21147,7 @@ C2-C3 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C2-C3 axial moment (kN mm) vs angle (rad)
-       178         0        1.        1.
+      1192         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21191,12 +21191,12 @@ C2-C3 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C2-C3 damping moment vs rad/ms
-       179         0        1.        1.
+      1195         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         20        22        23        20        20        20
-       176       177       178       179       179       179
+      1190      1191      1192      1195      1195      1195
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21207,7 +21207,7 @@ C2-C3 damping moment vs rad/ms
   -32.5612        1.   447.416
 *DEFINE_CURVE_TITLE
 C3-C4 lat moment (kN mm) vs angle (rad)
-       180         0        1.        1.
+      1200         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -21251,7 +21251,7 @@ C3-C4 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C3-C4 flex moment (kN mm) vs angle (rad)
-       181         0        1.        1.
+      1201         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -21295,7 +21295,7 @@ C3-C4 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C3-C4 axial moment (kN mm) vs angle (rad)
-       182         0        1.        1.
+      1202         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21339,12 +21339,12 @@ C3-C4 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C3-C4 damping moment vs rad/ms
-       183         0        1.        1.
+      1205         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         21        23        24        21        21        21
-       180       181       182       183       183       183
+      1200      1201      1202      1205      1205      1205
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21355,7 +21355,7 @@ C3-C4 damping moment vs rad/ms
   -34.4172        1.   432.568
 *DEFINE_CURVE_TITLE
 C4-C5 lat moment (kN mm) vs angle (rad)
-       184         0        1.        1.
+      1210         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -21399,7 +21399,7 @@ C4-C5 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C4-C5 flex moment (kN mm) vs angle (rad)
-       185         0        1.        1.
+      1211         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -21443,7 +21443,7 @@ C4-C5 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C4-C5 axial moment (kN mm) vs angle (rad)
-       186         0        1.        1.
+      1212         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21487,12 +21487,12 @@ C4-C5 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C4-C5 damping moment vs rad/ms
-       187         0        1.        1.
+      1215         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         22        24        25        22        22        22
-       184       185       186       187       187       187
+      1210      1211      1212      1215      1215      1215
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21503,7 +21503,7 @@ C4-C5 damping moment vs rad/ms
   -36.2732        1.    417.72
 *DEFINE_CURVE_TITLE
 C5-C6 lat moment (kN mm) vs angle (rad)
-       188         0        1.        1.
+      1220         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -21547,7 +21547,7 @@ C5-C6 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C5-C6 flex moment (kN mm) vs angle (rad)
-       189         0        1.        1.
+      1221         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -21591,7 +21591,7 @@ C5-C6 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C5-C6 axial moment (kN mm) vs angle (rad)
-       190         0        1.        1.
+      1222         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21635,12 +21635,12 @@ C5-C6 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C5-C6 damping moment vs rad/ms
-       191         0        1.        1.
+      1225         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         23        25        26        23        23        23
-       188       189       190       191       191       191
+      1220      1221      1222      1225      1225      1225
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21651,7 +21651,7 @@ C5-C6 damping moment vs rad/ms
   -38.1292        1.   402.872
 *DEFINE_CURVE_TITLE
 C6-C7 lat moment (kN mm) vs angle (rad)
-       192         0        1.        1.
+      1230         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -21695,7 +21695,7 @@ C6-C7 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C6-C7 flex moment (kN mm) vs angle (rad)
-       193         0        1.        1.
+      1231         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -21739,7 +21739,7 @@ C6-C7 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C6-C7 axial moment (kN mm) vs angle (rad)
-       194         0        1.        1.
+      1232         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21783,12 +21783,12 @@ C6-C7 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C6-C7 damping moment vs rad/ms
-       195         0        1.        1.
+      1235         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         24        26        27        24        24        24
-       192       193       194       195       195       195
+      1230      1231      1232      1235      1235      1235
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21799,7 +21799,7 @@ C6-C7 damping moment vs rad/ms
   -40.9132        1.     380.6
 *DEFINE_CURVE_TITLE
 C7-T1 lat moment (kN mm) vs angle (rad)
-       196         0        1.        1.
+      1240         0        1.        1.
                  -1.        -81.75205659
                -0.95        -70.17309947
                 -0.9         -59.7466584
@@ -21843,7 +21843,7 @@ C7-T1 lat moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C7-T1 flex moment (kN mm) vs angle (rad)
-       197         0        1.        1.
+      1241         0        1.        1.
                  -1.        -102.1900707
                -0.95        -87.71637434
                 -0.9          -74.683323
@@ -21887,7 +21887,7 @@ C7-T1 flex moment (kN mm) vs angle (rad)
                   1.         81.75205659
 *DEFINE_CURVE_TITLE
 C7-T1 axial moment (kN mm) vs angle (rad)
-       198         0        1.        1.
+      1242         0        1.        1.
                  -1.        -54.36169767
                -0.95        -46.68929049
                 -0.9        -39.77908675
@@ -21931,12 +21931,12 @@ C7-T1 axial moment (kN mm) vs angle (rad)
                   1.         54.36169767
 *DEFINE_CURVE_TITLE
 C7-T1 damping moment vs rad/ms
-       199         0        1.        1.
+      1245         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         25        27        31        25        25        25
-       196       197       198       199       199       199
+      1240      1241      1242      1245      1245      1245
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -21947,7 +21947,7 @@ C7-T1 damping moment vs rad/ms
         0.       59.     55.68
 *DEFINE_CURVE_TITLE
 HIP_L lat moment (kN mm) vs angle (rad)
-       200         0        1.        1.
+      1250         0        1.        1.
                  -1.        -25.37214245
                -0.95        -21.78041729
                 -0.9         -18.5460949
@@ -21991,7 +21991,7 @@ HIP_L lat moment (kN mm) vs angle (rad)
                   1.         25.37214245
 *DEFINE_CURVE_TITLE
 HIP_L flex moment (kN mm) vs angle (rad)
-       201         0        1.        1.
+      1251         0        1.        1.
                  -1.        -7.634094519
                -0.95         -6.57225844
                 -0.9        -5.615057953
@@ -22035,7 +22035,7 @@ HIP_L flex moment (kN mm) vs angle (rad)
                   1.         7.634094519
 *DEFINE_CURVE_TITLE
 HIP_L axial moment (kN mm) vs angle (rad)
-       202         0        1.        1.
+      1252         0        1.        1.
                  -1.        -16.81265529
                -0.95        -14.44172698
                 -0.9        -12.30622876
@@ -22079,12 +22079,12 @@ HIP_L axial moment (kN mm) vs angle (rad)
                   1.         16.81265529
 *DEFINE_CURVE_TITLE
 HIP_L damping moment vs rad/ms
-       203         0        1.        1.
+      1255         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         26        11       108        26        26        26
-       200       201       202       203       203       203
+      1250      1251      1252      1255      1255      1255
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -22095,7 +22095,7 @@ HIP_L damping moment vs rad/ms
      266.865.6285714     63.64
 *DEFINE_CURVE_TITLE
 KNEE_L flex moment (kN mm) vs angle (rad)
-       204         0        1.        1.
+      1261         0        1.        1.
                  -1.        -8.253168129
                -0.95        -7.103036677
                 -0.9        -6.066362615
@@ -22139,12 +22139,12 @@ KNEE_L flex moment (kN mm) vs angle (rad)
                   1.         8.253168129
 *DEFINE_CURVE_TITLE
 KNEE_L damping moment vs rad/ms
-       205         0        1.        1.
+      1265         0        1.        1.
                 -10.        -873.7377026
                  10.         873.7377026
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         27       108       110        27        27        27
-         0       204         0         0       205         0
+         0      1261         0         0      1265         0
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -22155,7 +22155,7 @@ KNEE_L damping moment vs rad/ms
      266.865.6285714   -208.84
 *DEFINE_CURVE_TITLE
 ANKLE_L flex moment (kN mm) vs angle (rad)
-       206         0        1.        1.
+      1271         0        1.        1.
                  -1.          -19.518063
                -0.95        -16.76127591
                 -0.9        -14.27847097
@@ -22199,12 +22199,12 @@ ANKLE_L flex moment (kN mm) vs angle (rad)
                   1.           19.518063
 *DEFINE_CURVE_TITLE
 ANKLE_L damping moment vs rad/ms
-       207         0        1.        1.
+      1275         0        1.        1.
                 -10.        -582.4918017
                  10.         582.4918017
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         28       110       112        28        28        28
-         0       206         0         0       207         0
+         0      1271         0         0      1275         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -22215,7 +22215,7 @@ ANKLE_L damping moment vs rad/ms
 1.98573957137.548571     345.8
 *DEFINE_CURVE_TITLE
 SHOULDER_L lat moment (kN mm) vs angle (rad)
-       208         0        1.        1.
+      1280         0        1.        1.
                  -1.        -2.548975087
                -0.95        -2.198915841
                 -0.9        -1.883104363
@@ -22259,7 +22259,7 @@ SHOULDER_L lat moment (kN mm) vs angle (rad)
                   1.         2.548975087
 *DEFINE_CURVE_TITLE
 SHOULDER_L flex moment (kN mm) vs angle (rad)
-       209         0        1.        1.
+      1281         0        1.        1.
                  -1.        -2.548975087
                -0.95        -2.198915841
                 -0.9        -1.883104363
@@ -22303,7 +22303,7 @@ SHOULDER_L flex moment (kN mm) vs angle (rad)
                   1.         2.548975087
 *DEFINE_CURVE_TITLE
 SHOULDER_L axial moment (kN mm) vs angle (rad)
-       210         0        1.        1.
+      1282         0        1.        1.
                  -1.        -1.280902915
                -0.95        -1.111702463
                 -0.9       -0.9586797497
@@ -22347,12 +22347,12 @@ SHOULDER_L axial moment (kN mm) vs angle (rad)
                   1.         1.280902915
 *DEFINE_CURVE_TITLE
 SHOULDER_L damping moment vs rad/ms
-       211         0        1.        1.
+      1285         0        1.        1.
                 -10.        -582.4918017
                  10.         582.4918017
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         29        31       102        29        29        29
-       208       209       210       211       211       211
+      1280      1281      1282      1285      1285      1285
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -22363,7 +22363,7 @@ SHOULDER_L damping moment vs rad/ms
 1.98573957137.548571      137.
 *DEFINE_CURVE_TITLE
 ELBOW_L flex moment (kN mm) vs angle (rad)
-       212         0        1.        1.
+      1291         0        1.        1.
                  -1.        -4.126584065
                -0.95        -3.551518338
                 -0.9        -3.033181308
@@ -22407,12 +22407,12 @@ ELBOW_L flex moment (kN mm) vs angle (rad)
                   1.         4.126584065
 *DEFINE_CURVE_TITLE
 ELBOW_L damping moment vs rad/ms
-       213         0        1.        1.
+      1295         0        1.        1.
                 -10.        -291.2459009
                  10.         291.2459009
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         30       102       104        30        30        30
-         0       212         0         0       213         0
+         0      1291         0         0      1295         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -22423,7 +22423,7 @@ ELBOW_L damping moment vs rad/ms
  164.38574137.548571      137.
 *DEFINE_CURVE_TITLE
 WRIST_L lat moment (kN mm) vs angle (rad)
-       214         0        1.        1.
+      1300         0        1.        1.
                  -1.        -5.855418899
                -0.95        -5.028382774
                 -0.9        -4.283541292
@@ -22467,7 +22467,7 @@ WRIST_L lat moment (kN mm) vs angle (rad)
                   1.         5.855418899
 *DEFINE_CURVE_TITLE
 WRIST_L flex moment (kN mm) vs angle (rad)
-       215         0        1.        1.
+      1301         0        1.        1.
                  -1.        -2.475950439
                -0.95        -2.130911003
                 -0.9        -1.819908785
@@ -22511,7 +22511,7 @@ WRIST_L flex moment (kN mm) vs angle (rad)
                   1.         2.475950439
 *DEFINE_CURVE_TITLE
 WRIST_L axial moment (kN mm) vs angle (rad)
-       216         0        1.        1.
+      1302         0        1.        1.
                  -1.        -1.620001723
                -0.95        -1.397041972
                 -0.9        -1.195922171
@@ -22555,12 +22555,12 @@ WRIST_L axial moment (kN mm) vs angle (rad)
                   1.         1.620001723
 *DEFINE_CURVE_TITLE
 WRIST_L damping moment vs rad/ms
-       217         0        1.        1.
+      1305         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         31       104       106        31        31        31
-       214       215       216       217       217       217
+      1300      1301      1302      1305      1305      1305
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -22571,7 +22571,7 @@ WRIST_L damping moment vs rad/ms
         0.      -57.     55.68
 *DEFINE_CURVE_TITLE
 HIP_R lat moment (kN mm) vs angle (rad)
-       218         0        1.        1.
+      1310         0        1.        1.
                  -1.        -25.37214245
                -0.95        -21.78041729
                 -0.9         -18.5460949
@@ -22615,7 +22615,7 @@ HIP_R lat moment (kN mm) vs angle (rad)
                   1.         25.37214245
 *DEFINE_CURVE_TITLE
 HIP_R flex moment (kN mm) vs angle (rad)
-       219         0        1.        1.
+      1311         0        1.        1.
                  -1.        -7.634094519
                -0.95         -6.57225844
                 -0.9        -5.615057953
@@ -22659,7 +22659,7 @@ HIP_R flex moment (kN mm) vs angle (rad)
                   1.         7.634094519
 *DEFINE_CURVE_TITLE
 HIP_R axial moment (kN mm) vs angle (rad)
-       220         0        1.        1.
+      1312         0        1.        1.
                  -1.        -16.81265529
                -0.95        -14.44172698
                 -0.9        -12.30622876
@@ -22703,12 +22703,12 @@ HIP_R axial moment (kN mm) vs angle (rad)
                   1.         16.81265529
 *DEFINE_CURVE_TITLE
 HIP_R damping moment vs rad/ms
-       221         0        1.        1.
+      1315         0        1.        1.
                 -10.        -1456.229504
                  10.         1456.229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         32        11       208        32        32        32
-       218       219       220       221       221       221
+      1310      1311      1312      1315      1315      1315
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -22719,7 +22719,7 @@ HIP_R damping moment vs rad/ms
      266.8-63.628571     63.64
 *DEFINE_CURVE_TITLE
 KNEE_R flex moment (kN mm) vs angle (rad)
-       222         0        1.        1.
+      1321         0        1.        1.
                  -1.        -8.253168129
                -0.95        -7.103036677
                 -0.9        -6.066362615
@@ -22763,12 +22763,12 @@ KNEE_R flex moment (kN mm) vs angle (rad)
                   1.         8.253168129
 *DEFINE_CURVE_TITLE
 KNEE_R damping moment vs rad/ms
-       223         0        1.        1.
+      1325         0        1.        1.
                 -10.        -873.7377026
                  10.         873.7377026
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         33       208       210        33        33        33
-         0       222         0         0       223         0
+         0      1321         0         0      1325         0
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -22779,7 +22779,7 @@ KNEE_R damping moment vs rad/ms
      266.8-63.628571   -208.84
 *DEFINE_CURVE_TITLE
 ANKLE_R flex moment (kN mm) vs angle (rad)
-       224         0        1.        1.
+      1331         0        1.        1.
                  -1.          -19.518063
                -0.95        -16.76127591
                 -0.9        -14.27847097
@@ -22823,12 +22823,12 @@ ANKLE_R flex moment (kN mm) vs angle (rad)
                   1.           19.518063
 *DEFINE_CURVE_TITLE
 ANKLE_R damping moment vs rad/ms
-       225         0        1.        1.
+      1335         0        1.        1.
                 -10.        -582.4918017
                  10.         582.4918017
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         34       210       212        34        34        34
-         0       224         0         0       225         0
+         0      1331         0         0      1335         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -22839,7 +22839,7 @@ ANKLE_R damping moment vs rad/ms
 1.98573957-135.54857     345.8
 *DEFINE_CURVE_TITLE
 SHOULDER_R lat moment (kN mm) vs angle (rad)
-       226         0        1.        1.
+      1340         0        1.        1.
                  -1.        -2.548975087
                -0.95        -2.198915841
                 -0.9        -1.883104363
@@ -22883,7 +22883,7 @@ SHOULDER_R lat moment (kN mm) vs angle (rad)
                   1.         2.548975087
 *DEFINE_CURVE_TITLE
 SHOULDER_R flex moment (kN mm) vs angle (rad)
-       227         0        1.        1.
+      1341         0        1.        1.
                  -1.        -2.548975087
                -0.95        -2.198915841
                 -0.9        -1.883104363
@@ -22927,7 +22927,7 @@ SHOULDER_R flex moment (kN mm) vs angle (rad)
                   1.         2.548975087
 *DEFINE_CURVE_TITLE
 SHOULDER_R axial moment (kN mm) vs angle (rad)
-       228         0        1.        1.
+      1342         0        1.        1.
                  -1.        -1.280902915
                -0.95        -1.111702463
                 -0.9       -0.9586797497
@@ -22971,12 +22971,12 @@ SHOULDER_R axial moment (kN mm) vs angle (rad)
                   1.         1.280902915
 *DEFINE_CURVE_TITLE
 SHOULDER_R damping moment vs rad/ms
-       229         0        1.        1.
+      1345         0        1.        1.
                 -10.        -582.4918017
                  10.         582.4918017
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         35        31       202        35        35        35
-       226       227       228       229       229       229
+      1340      1341      1342      1345      1345      1345
 
 
 *CONSTRAINED_JOINT_REVOLUTE_ID
@@ -22987,7 +22987,7 @@ SHOULDER_R damping moment vs rad/ms
 1.98573957-135.54857      137.
 *DEFINE_CURVE_TITLE
 ELBOW_R flex moment (kN mm) vs angle (rad)
-       230         0        1.        1.
+      1351         0        1.        1.
                  -1.        -4.126584065
                -0.95        -3.551518338
                 -0.9        -3.033181308
@@ -23031,12 +23031,12 @@ ELBOW_R flex moment (kN mm) vs angle (rad)
                   1.         4.126584065
 *DEFINE_CURVE_TITLE
 ELBOW_R damping moment vs rad/ms
-       231         0        1.        1.
+      1355         0        1.        1.
                 -10.        -291.2459009
                  10.         291.2459009
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         36       202       204        36        36        36
-         0       230         0         0       231         0
+         0      1351         0         0      1355         0
 
 
 *CONSTRAINED_JOINT_SPHERICAL_ID
@@ -23047,7 +23047,7 @@ ELBOW_R damping moment vs rad/ms
  164.38574-135.54857      137.
 *DEFINE_CURVE_TITLE
 WRIST_R lat moment (kN mm) vs angle (rad)
-       232         0        1.        1.
+      1360         0        1.        1.
                  -1.        -5.855418899
                -0.95        -5.028382774
                 -0.9        -4.283541292
@@ -23091,7 +23091,7 @@ WRIST_R lat moment (kN mm) vs angle (rad)
                   1.         5.855418899
 *DEFINE_CURVE_TITLE
 WRIST_R flex moment (kN mm) vs angle (rad)
-       233         0        1.        1.
+      1361         0        1.        1.
                  -1.        -2.475950439
                -0.95        -2.130911003
                 -0.9        -1.819908785
@@ -23135,7 +23135,7 @@ WRIST_R flex moment (kN mm) vs angle (rad)
                   1.         2.475950439
 *DEFINE_CURVE_TITLE
 WRIST_R axial moment (kN mm) vs angle (rad)
-       234         0        1.        1.
+      1362         0        1.        1.
                  -1.        -1.620001723
                -0.95        -1.397041972
                 -0.9        -1.195922171
@@ -23179,12 +23179,12 @@ WRIST_R axial moment (kN mm) vs angle (rad)
                   1.         1.620001723
 *DEFINE_CURVE_TITLE
 WRIST_R damping moment vs rad/ms
-       235         0        1.        1.
+      1365         0        1.        1.
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
         37       204       206        37        37        37
-       232       233       234       235       235       235
+      1360      1361      1362      1365      1365      1365
 
 
 *MAT_MUSCLE_TITLE

@@ -6,7 +6,8 @@
 Writes DIR/<name>.k (the passive model: mesh, materials, joints, muscles, reference points, segment sets),
 DIR/<name>_active_attentive.k and DIR/<name>_active_inattentive.k (the posture controllers, to include
 after the model), DIR/gravity_passive.k and DIR/gravity_active.k (3 s of gravity on a rigid flat seat
-with a backrest) and DIR/<name>_report.json (targets and what the mesh gives). DIR defaults to the
+with a backrest), DIR/headneck_flexion.k and DIR/headneck_extension.k (the isolated head-neck
+skeleton, the head rotated 0.5 rad) and DIR/<name>_report.json (targets and what the mesh gives). DIR defaults to the
 inputs' folder. The output depends only on the inputs: the same inputs give byte-identical files.
 """
 
@@ -20,11 +21,15 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import anthropometry  # noqa: E402
 import massbal  # noqa: E402
 import muscles  # noqa: E402
+import flexion  # noqa: E402
 import parts as P  # noqa: E402
 import seat  # noqa: E402
 from body import Body  # noqa: E402
 from layout import Layout  # noqa: E402
 from write import write_model  # noqa: E402
+
+
+FLEXION_ANGLE = 0.5  # rad, the isolated head-neck test's head rotation (29 degrees)
 
 
 def build(targets):
@@ -81,6 +86,9 @@ def main():
         with open(os.path.join(out, f"gravity_{label}.k"), "w") as f:
             f.write(seat.gravity_deck(body, f"{targets.name}.k", ctl, 3000.0,
                                       f"{targets.name}: {label}, gravity on a rigid flat seat with backrest, 3 s"))
+    for label, sign in (("flexion", 1.0), ("extension", -1.0)):
+        with open(os.path.join(out, f"headneck_{label}.k"), "w") as f:
+            f.write(flexion.flexion_deck(body, sign * FLEXION_ANGLE))
     counts = {k: sum(len(p.elements) for p in body.mesh.parts.values() if p.kind == k) for k in ("solid", "shell", "beam")}
     summary = {"name": targets.name, "nodes": len(body.mesh.x), "elements": counts, "segments": report,
                "centre_corrections_mm": body.centre_shifts, "muscles": len(body.muscles)}

@@ -65,6 +65,38 @@ def moment_curve(lcid, law, key, s3, sign_ext, title):
     return curve(lcid, pts, title)
 
 
+def joint_cards(body, joints, damping=None):
+    """The joints with their coordinate systems, generalized stiffness and curves (JID = CID = position in
+    body.joints + 1). `damping` (N m s/rad) replaces the laws' damping (the flexion test's settling)."""
+    s3 = body.s ** 3
+    out = []
+    for jt in joints:
+        j = body.joints.index(jt)
+        jid, cid, lc = j + 1, j + 1, 1000 + 10 * j
+        kw = "CONSTRAINED_JOINT_SPHERICAL_ID" if jt["kind"] == "spherical" else "CONSTRAINED_JOINT_REVOLUTE_ID"
+        # RPS: a vertebra or T1 holds up to four joints, whose summed penalty frequencies would otherwise
+        # set the model's step (docs/theory/joints.md); a tenth of the penalty gives about 3 times the
+        # step. The gap it allows is microns (k = 0.025 m/dt^2: 3e2 kN/mm on a 50 g vertebra at 2 us).
+        pairs = jt["nodes"] + [None] * (6 - len(jt["nodes"]))
+        out.append(f"*{kw}\n{jid:10d}{jt['name']}\n" + row(pairs + [JOINT_RPS]))
+        law = JOINT_LAWS[jt["stiffness"]]
+        p = jt["point"]
+        out.append("*DEFINE_COORDINATE_SYSTEM\n" + row([cid, float(p[0]), float(p[1]), float(p[2]), float(p[0]) + 1.0,
+                                                        float(p[1]), float(p[2])]) +
+                   row([float(p[0]), float(p[1]) + 1.0, float(p[2])]))
+        ids = []
+        for key, ext in (("lat", False), ("flex", True), ("axial", False)):
+            text = moment_curve(lc + len(ids), law, key, s3, ext, f"{jt['name']} {key} moment (kN mm) vs angle (rad)")
+            ids.append(lc + len(ids) if text else 0)
+            out.append(text)
+        c = (law["c"] * s3 if damping is None else damping) * 1000.0  # N m s/rad -> kN mm per rad/ms
+        out.append(curve(lc + 5, [(-10.0, -10.0 * c), (10.0, 10.0 * c)], f"{jt['name']} damping moment vs rad/ms"))
+        damp = [lc + 5 if i else 0 for i in ids]
+        out.append("*CONSTRAINED_JOINT_STIFFNESS_GENERALIZED\n" + row([jid, jt["a"], jt["b"], cid, cid, jid]) +
+                   row(ids + damp) + row([]) + row([]))
+    return "".join(out)
+
+
 def write_model(body, path, report):
     t, mesh = body.t, body.mesh
     d = Deck(f"hbm occupant {t.name}: stature {t.stature:g} mm, mass {t.mass:g} kg, seated height "
@@ -74,7 +106,6 @@ def write_model(body, path, report):
               "the literature from memory; see docs/models.md.")
     d.kw("NODE", node_rows((i + 1, x) for i, x in enumerate(mesh.x)))
     s = body.s
-    s3 = s ** 3
     # sections
     d.kw("SECTION_SOLID_TITLE", "soft tissue hexahedra\n", row([P.S_SOLID, 1]))
     d.kw("SECTION_SHELL_TITLE", "rigid bone tubes\n", row([P.S_BONE_SHELL, 2, 1.0, 2]), row([2.0, 2.0, 2.0, 2.0]))
@@ -119,34 +150,7 @@ def write_model(body, path, report):
         extra += row([pid, 1000 + pid, 0])
     d.parts.append(sets)
     d.kw("CONSTRAINED_EXTRA_NODES_SET", extra)
-    # joints with their stiffness
-    lc = 100
-    for j, jt in enumerate(body.joints):
-        jid, cid = j + 1, j + 1
-        kw = "CONSTRAINED_JOINT_SPHERICAL_ID" if jt["kind"] == "spherical" else "CONSTRAINED_JOINT_REVOLUTE_ID"
-        # RPS 0.25: a vertebra or T1 holds up to four joints, whose summed penalty frequencies would
-        # otherwise set the model's step (docs/theory/joints.md); a tenth of the penalty gives about 3 times
-        # the step. The gap it allows is microns (k = 0.025 m/dt^2: 3e2 kN/mm on a 50 g vertebra at 2 us).
-        pairs = jt["nodes"] + [None] * (6 - len(jt["nodes"]))
-        d.kw(kw, f"{jid:10d}{jt['name']}\n", row(pairs + [JOINT_RPS]))
-        law = JOINT_LAWS[jt["stiffness"]]
-        p = jt["point"]
-        d.kw("DEFINE_COORDINATE_SYSTEM", row([cid, float(p[0]), float(p[1]), float(p[2]), float(p[0]) + 1.0,
-                                              float(p[1]), float(p[2])]),
-             row([float(p[0]), float(p[1]) + 1.0, float(p[2])]))
-        ids = []
-        for key, ext in (("lat", False), ("flex", True), ("axial", False)):
-            text = moment_curve(lc, law, key, s3, ext, f"{jt['name']} {key} moment (kN mm) vs angle (rad)")
-            ids.append(lc if text else 0)
-            if text:
-                d.parts.append(text)
-                lc += 1
-        c = law["c"] * 1000.0 * s3  # N m s/rad -> kN mm per rad/ms
-        d.parts.append(curve(lc, [(-10.0, -10.0 * c), (10.0, 10.0 * c)], f"{jt['name']} damping moment vs rad/ms"))
-        damp = [lc if i else 0 for i in ids]
-        lc += 1
-        d.kw("CONSTRAINED_JOINT_STIFFNESS_GENERALIZED", row([jid, jt["a"], jt["b"], cid, cid, jid]),
-             row(ids + damp), row([]), row([]))
+    d.parts.append(joint_cards(body, body.joints))
     d.parts.append(muscle_cards(body))
     # named reference points
     def desc(name):
