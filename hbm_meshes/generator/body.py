@@ -112,6 +112,9 @@ class Body:
                     pid = P.THORAX_ORGANS if zm > z_t12 else P.ABDOMEN_ORGANS
                 m.element(pid, [levels[i][p] for p in q] + [levels[i + 1][p] for p in q])
         skin_ring = rings[4]
+        for q in quads:  # the seat face under the buttocks (normal -z) and the shoulders' top (normal +z)
+            self.skin.append(tuple(levels[0][p] for p in reversed(q)))
+            self.skin.append(tuple(levels[-1][p] for p in q))
         for i in range(len(levels) - 1):  # outer faces, outward normal (ring order is counter-clockwise)
             for k in range(len(skin_ring)):
                 a_, b_ = skin_ring[k], skin_ring[(k + 1) % len(skin_ring)]

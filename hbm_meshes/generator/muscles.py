@@ -60,6 +60,10 @@ LUMBAR = [
     ("OBLIQUUS_INTERNUS_2", ("PELVIS", "iliac_crest"), ("RIB", "rib11_lat"), 200, 1),
 ]
 
+# The abdominal wall pulls the ribcage, not a vertebra: driven by the lumbar controller it would fold the
+# thoracic spine (which has no muscles of its own here), so it stays passive.
+ABDOMINAL_WALL = ("RECTUS_ABDOMINIS", "OBLIQUUS_EXTERNUS", "OBLIQUUS_INTERNUS")
+
 # offsets from a vertebra's centre (x, y for the left side, z), mm in the adult male
 VERTEBRA_POINTS = {"spinous": (-38, 3, -4), "transverse": (-6, 28, 0), "anterior": (10, 8, 0),
                    "rib_angle": (-25, 55, 0), "psoas": (5, 22, 0)}
@@ -162,7 +166,8 @@ def muscle_cards(body):
 
 def controllers(body, preset):
     """*HBM_CONTROLLER_PID cards: head in space (all axes, optimal recruitment of the muscles that insert on
-    the skull), cervical (C4 against T1, sagittal) and lumbar (T12 against the pelvis, sagittal)."""
+    the skull), cervical (C4 against T1, sagittal) and lumbar (T12 against the pelvis, sagittal; not the
+    abdominal wall)."""
     label = {1: "attentive", 2: "inattentive"}[preset]
     s3 = body.s ** 3
     out = [f"*KEYWORD\n*TITLE\nhbm occupant {body.t.name}: posture controllers, {label} preset\n",
@@ -179,7 +184,7 @@ def controllers(body, preset):
             (2, "cervical spine (C4 against T1)", P.vertebra_part("C4"), P.vertebra_part("T1"), "neck",
              lambda mu: not mu.head),
             (3, "lumbar spine (T12 against the pelvis)", P.vertebra_part("T12"), P.PELVIS, "lumbar",
-             lambda mu: True)):
+             lambda mu: not mu.name.startswith(ABDOMINAL_WALL))):
         out.append(f"*HBM_CONTROLLER_PID_TITLE\n{title}\n" + row([cid, pid, ref, 2, 0.0]) +
                    row([5.0, 0.0005, 500.0, None, 5.0, -1.0, 1.0]) + row([25.0, 10.0, 40.0, 0.05, preset]))
         out.append("*HBM_CONTROLLER_MUSCLES\n" + row([cid]) + "".join(

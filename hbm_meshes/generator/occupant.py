@@ -85,7 +85,7 @@ def main():
     for label, ctl in (("passive", None), ("active", f"{targets.name}_active_attentive.k")):
         with open(os.path.join(out, f"gravity_{label}.k"), "w") as f:
             f.write(seat.gravity_deck(body, f"{targets.name}.k", ctl, 3000.0,
-                                      f"{targets.name}: {label}, gravity on a rigid flat seat with backrest, 3 s"))
+                                      f"{targets.name}: {label}, gravity on a rigid flat seat with backrest, reclined {seat.RECLINE:g} deg, 3 s"))
     for label, sign in (("flexion", 1.0), ("extension", -1.0)):
         with open(os.path.join(out, f"headneck_{label}.k"), "w") as f:
             f.write(flexion.flexion_deck(body, sign * FLEXION_ANGLE))

@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""Issue 10's gravity check of a bundled model: the passive run slumps, the active run holds its head.
+
+    gravity_settle_check.py PASSIVE_RUN ACTIVE_RUN [--settle 300] [--drop 20] [--hold 10]
+
+Each RUN is the output folder of `hbm solve hbm_meshes/<model>/gravity_{passive,active}.k`. The head
+(HEAD_CG of /nodout) is measured from where it was at the end of settling (--settle ms). Passes when
+the passive head drops (down, in z) by at least --drop mm by the end, the active head stays within
+--hold mm of its settled position over the rest of the run, and both runs end with an energy ratio in
+[0.97, 1.03] (from glstat: total energy / (initial + external work), which hbm writes as energy_ratio).
+Prints one line per run with the figures.
+"""
+
+import argparse
+import sys
+
+import h5py
+import numpy as np
+
+
+def head_track(run):
+    with h5py.File(f"{run}/history.h5", "r") as f:
+        n = f["nodout"]
+        names = [x.decode() if isinstance(x, bytes) else str(x) for x in n.attrs["names"]]
+        k = next(i for i, s in enumerate(names) if s.split()[0].upper() == "HEAD_CG")
+        t = n["time"][:]
+        x = n["coordinates"][:, k, :]
+        g = f["glstat"]
+        ratio = g["energy_ratio"][:]
+        gt = g["time"][:]
+    return t, x, gt, ratio
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("passive")
+    ap.add_argument("active")
+    ap.add_argument("--settle", type=float, default=300.0)
+    ap.add_argument("--drop", type=float, default=20.0)
+    ap.add_argument("--hold", type=float, default=10.0)
+    a = ap.parse_args()
+    ok = True
+    for label, run in (("passive", a.passive), ("active", a.active)):
+        t, x, gt, ratio = head_track(run)
+        i0 = int(np.searchsorted(t, a.settle))
+        d = x[i0:] - x[i0]
+        dev = np.linalg.norm(d, axis=1)
+        after = ratio[np.searchsorted(gt, a.settle):]
+        print(f"{label}: head at {t[i0]:.0f} ms {np.round(x[i0], 1)}; at {t[-1]:.0f} ms moved "
+              f"x {d[-1, 0]:+.1f} z {d[-1, 2]:+.1f} mm; largest deviation {dev.max():.1f} mm; "
+              f"energy ratio after settling {after.min():.4f}..{after.max():.4f}")
+        ok &= 0.97 <= after.min() and after.max() <= 1.03
+        if label == "passive":
+            ok &= -d[-1, 2] >= a.drop
+        else:
+            ok &= dev.max() <= a.hold
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
