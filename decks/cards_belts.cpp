@@ -367,12 +367,14 @@ void read_pretensioner(Keyword& kw) {
     case 8:
       p.type = T::energy;
       break;
+    case 9:
+      p.type = T::energy_spring;
+      break;
     default:
-      c.error(1,
-              fmt::format("SBPRTY {} is not computed (1, 2, 3, 4, 5 and 8 are; 6 and 7, the combined and independent "
-                          "retractor types, and 9, the energy buckle/anchor type, are not: their behaviour is "
-                          "described only in the manual's remarks, which hbm's sources do not have)",
-                          type));
+      c.error(1, fmt::format("SBPRTY {} is not computed (1, 2, 3, 4, 5, 8 and 9 are; 6 and 7, the combined and "
+                             "independent retractor types, are not: their behaviour is described only in the "
+                             "manual's remarks, which hbm's sources do not have)",
+                             type));
   }
   for (int k = 0; k < 4; ++k) {
     p.sensor_ids[k] = c.integer(2 + k, 0);
@@ -383,20 +385,21 @@ void read_pretensioner(Keyword& kw) {
   const Card c2(kw, *l2, kPre2);
   p.retractor_id = c2.integer(0, 0);
   if (p.retractor_id <= 0)
-    c2.error(0, p.acts_on_spring() ? "SBRID (the *ELEMENT_DISCRETE spring of SBPRTY 2 and 3) is required"
+    c2.error(0, p.acts_on_spring() ? "SBRID (the *ELEMENT_DISCRETE spring of SBPRTY 2, 3 and 9) is required"
                                    : "SBRID (the retractor the pretensioner acts on) is required");
   p.time = c2.real(1, 0.0);
   if (p.time < 0.0) c2.error(1, "TIME must not be negative");
   p.ptlcid = c2.id(2, IdKind::curve);
-  if (p.ptlcid <= 0 && !p.acts_on_spring()) c2.error(2, "PTLCID (pull-in, force or energy vs time curve) is required");
+  if (p.ptlcid <= 0 && !p.switches_spring()) c2.error(2, "PTLCID (pull-in, force or energy vs time curve) is required");
   p.lmtfrc = c2.real(3, 0.0);
   if (p.lmtfrc < 0.0) c2.error(3, "LMTFRC must not be negative");
   if (p.lmtfrc != 0.0 && p.type != T::force && p.type != T::pull_in_limited && p.type != T::energy)
-    c2.error(3, "LMTFRC applies to SBPRTY 4, 5 and 8 here (LS-DYNA: types 4 to 8; 6 and 7 are not computed)");
+    c2.error(3, "LMTFRC applies to SBPRTY 4, 5 and 8 here (LS-DYNA: types 4 to 8; 6 and 7 are not computed; not 9, "
+                "the buckle/anchor spring)");
   p.lmtpin = c2.real(4, 0.0);
   if (p.lmtpin < 0.0) c2.error(4, "LMTPIN must not be negative");
-  if (p.lmtpin != 0.0 && p.acts_on_spring())
-    c2.error(4, "LMTPIN (pull-in limit) applies to the retractor types 1, 4, 5, 8");
+  if (p.lmtpin != 0.0 && p.switches_spring())
+    c2.error(4, "LMTPIN (pull-in limit) applies to the retractor types 1, 4, 5, 8 and to 9 (the spring's shortening)");
   ctx.model.belts.pretensioners.push_back(p);
   kw.reject_extra_rows();
 }

@@ -487,8 +487,9 @@ void resolve_belts(Resolver& r) {
       p.discrete = it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
       if (p.discrete < 0)
         r.error(p.loc, kPre, "sbrid",
-                fmt::format("*ELEMENT_DISCRETE {} (the spring of SBPRTY 2 and 3) is not defined", p.retractor_id));
-      if (p.ptlcid > 0) p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", true);  // read, unused by types 2 and 3
+                fmt::format("*ELEMENT_DISCRETE {} (the spring of SBPRTY 2, 3 and 9) is not defined", p.retractor_id));
+      if (!p.switches_spring()) p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", false);  // 9: energy vs time
+      else if (p.ptlcid > 0) p.curve = curve(r, p.ptlcid, p.loc, kPre, "ptlcid", true);  // read, unused by types 2 and 3
     } else {
       p.retractor = index_of(b.retractors, p.retractor_id);
       if (p.retractor < 0) r.error(p.loc, kPre, "sbrid", fmt::format("retractor {} is not defined", p.retractor_id));

@@ -13,6 +13,7 @@
 // vector, or along n1-n2 projected on the plane normal to it.
 // LS-DYNA Keyword User's Manual Vol. I, *SECTION_DISCRETE.
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -91,6 +92,17 @@ class DiscreteBlock final : public StructuralBlock {
     return true;
   }
 
+  /// SBPRTY 9 (docs/theory/seatbelts.md "Pretensioners"): a translational spring with stiffness
+  /// shortens its free length; the static force of a trial shortening q at the last pass's
+  /// deflection (no rate effects, the law's history unchanged).
+  bool can_shorten(int) const override { return !opt_.torsional && law_.stiffness() > 0.0; }
+  double shortened_force(int e, double q) const override { return static_force(e, dl_[e] + q); }
+  void shorten(int e, double s) override {
+    if (pending_.empty()) pending_.assign(static_cast<std::size_t>(size()), 0.0), work_.assign(static_cast<std::size_t>(size()), 0.0);
+    pending_[e] += s;
+  }
+  double shortening_work(int e) const override { return work_.empty() ? 0.0 : work_[e]; }
+
   bool rotational() const override { return opt_.torsional; }
 
   void initial_steps(const double*, const double* mass, const double* inertia, std::vector<double>& dt) override {
@@ -118,6 +130,9 @@ class DiscreteBlock final : public StructuralBlock {
         if (!dormant_.empty() && dormant_[e] && step(e, false) < out.dt_min) out.dt_min = step(e, false), out.dt_min_element = e;
         continue;
       }
+      // SBPRTY 9: the free length shortened by s since the last pass raises the deflection by s.
+      double s = 0.0;
+      if (!pending_.empty() && pending_[e] != 0.0) s = pending_[e], pending_[e] = 0.0, offset_[e] += s;
       const std::int32_t n1 = conn[2 * e], n2 = conn[2 * e + 1];
       const double* x1 = nodes.x + 3 * static_cast<std::size_t>(n1);
       const double* x2 = grounded_[e] ? nodes.x0 + 3 * static_cast<std::size_t>(n1) : nodes.x + 3 * static_cast<std::size_t>(n2);
@@ -135,7 +150,7 @@ class DiscreteBlock final : public StructuralBlock {
         n[0] = a[0], n[1] = a[1], n[2] = a[2];
         rate = dot(n, v2) - dot(n, v1);
         const double* d0 = axis_[e].d0;
-        dl = mode == 1 ? dot(n, d) - dot(n, d0) + offset_[e] : dl_[e] + ctx.dt * rate;
+        dl = mode == 1 ? dot(n, d) - dot(n, d0) + offset_[e] : dl_[e] + ctx.dt * rate + s;
       } else {
         if (mode != 0) {  // the axis n1-n2 projected on the plane normal to a
           const double da = dot(d, a);
@@ -155,6 +170,10 @@ class DiscreteBlock final : public StructuralBlock {
       if (fresh) fresh_[e] = 0;
       const double de = fresh ? 0.0 : 0.5 * (F + force_[e]) * (dl - dl_[e]);
       out.internal_energy += de;
+      if (s != 0.0) {  // the pretensioner's share of de: its work over the shortening (external work)
+        const double w = 0.5 * (F + force_[e]) * s;
+        out.device_work += w, work_[e] += w;
+      }
       force_[e] = F, dl_[e] = dl;
       if (fd_ > 0 && std::abs(dl) > fd_) {  // failure deflection FD
         deleted[e] = 1;
@@ -218,6 +237,25 @@ class DiscreteBlock final : public StructuralBlock {
       F = law_value(e, dl, rate);
     }
     return scale_[e] * F * magnification(speed);
+  }
+  /// The section's force at deflection dl without rate effects, the law's history unchanged.
+  double static_force(int e, double dl) const {
+    const auto value = [&](double u) {
+      if constexpr (kHistory) {
+        Point p = point_[e];
+        return law_.force(p, u);
+      } else {
+        return law_.force(u, 0.0);
+      }
+    };
+    double F = 0.0;
+    if (opt_.cl > 0.0) {
+      if (dl <= -opt_.cl) F = std::min(value(dl + opt_.cl), 0.0);
+    } else {
+      F = value(dl);
+    }
+    bool limited = false;
+    return scale_[e] * F + limit_force(e, dl, limited);
   }
   /// CDL/TDL: past a limit a penalty spring of kDeflectionLimitFactor times the
   /// element's stiffness bound resists the excess deflection.
@@ -306,6 +344,7 @@ class DiscreteBlock final : public StructuralBlock {
   std::vector<DiscreteAxis> axis_;
   std::vector<double> l0_, force_, dl_, dt_;
   std::vector<std::uint8_t> fresh_, dormant_;  // switched on this step / switched off (set_active); empty until used
+  std::vector<double> pending_, work_;  // SBPRTY 9: shortening for the next pass, work booked over shortenings; empty until used
 };
 
 }  // namespace hbm

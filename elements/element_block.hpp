@@ -32,6 +32,7 @@ struct ChunkResult {
   double internal_energy = 0.0; ///< increment over this step (incl. bulk viscosity)
   double hourglass_energy = 0.0;
   double eroded_energy = 0.0;   ///< internal energy of elements deleted this step
+  double device_work = 0.0;     ///< external work of devices acting in the pass (a pretensioner shortening a spring)
   int inverted_element = -1;    ///< block-local index of an element with V <= 0 that cannot erode
   int deleted_now = 0;
 };

@@ -68,6 +68,18 @@ class StructuralBlock : public ElementBlock {
   /// *ELEMENT_SEATBELT_PRETENSIONER SBPRTY 2 and 3); false: not supported.
   virtual bool set_active(int, bool) { return false; }
 
+  /// *ELEMENT_SEATBELT_PRETENSIONER SBPRTY 9 (docs/theory/seatbelts.md): whether element e's free
+  /// length can be shortened (a translational spring with stiffness).
+  virtual bool can_shorten(int) const { return false; }
+  /// Element e's static force (tension positive) at its last pass's deflection with the free length
+  /// shortened by q more.
+  virtual double shortened_force(int, double) const { return 0.0; }
+  /// Shortens element e's free length by s >= 0 from the next pass on; that pass books the work of
+  /// its force over s (trapezoidal) in ChunkResult::device_work and in shortening_work(e).
+  virtual void shorten(int, double) {}
+  /// The work booked so far over element e's shortenings.
+  virtual double shortening_work(int) const { return 0.0; }
+
   StructuralKind kind = StructuralKind::truss;
 };
 

@@ -74,16 +74,23 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
   for (const BeltPretensioner& p : mb.pretensioners) {
     Pretensioner pt{p, p.curve >= 0 ? m.curves[static_cast<std::size_t>(p.curve)] : Curve{}};
     if (p.acts_on_spring()) {
-      // SBPRTY 2: the pre-loaded spring is off until firing; 3: the lock spring is on until firing.
       for (const auto& b : blocks)
         if (b->kind == StructuralKind::discrete)
           for (int e = 0; e < b->size(); ++e)
             if (b->element_index[e] == p.discrete) pt.spring = b.get(), pt.spring_local = e;
-      if (!pt.spring || !pt.spring->set_active(pt.spring_local, p.type == BeltPretensioner::Type::spring_off))
+      // SBPRTY 2: the pre-loaded spring is off until firing; 3: the lock spring is on until firing.
+      if (p.switches_spring() &&
+          (!pt.spring || !pt.spring->set_active(pt.spring_local, p.type == BeltPretensioner::Type::spring_off)))
         throw SetupError(fmt::format("{}: *ELEMENT_SEATBELT_PRETENSIONER {}: SBRID {} is not a translational "
                                      "*ELEMENT_DISCRETE spring (SBPRTY {} switches one {})",
                                      m.where(p.loc), p.id, p.retractor_id, static_cast<int>(p.type),
                                      p.type == BeltPretensioner::Type::spring_on ? "on" : "off"));
+      // SBPRTY 9: the spring (the buckle or anchor cable) shortens its free length.
+      if (!p.switches_spring() && (!pt.spring || !pt.spring->can_shorten(pt.spring_local)))
+        throw SetupError(fmt::format("{}: *ELEMENT_SEATBELT_PRETENSIONER {}: SBRID {} is not a translational "
+                                     "*ELEMENT_DISCRETE spring with stiffness (SBPRTY 9 shortens its free length: "
+                                     "not a damper nor a torsional spring)",
+                                     m.where(p.loc), p.id, p.retractor_id));
     }
     pretensioners_.push_back(std::move(pt));
     pretensioner_ids_.push_back(p.id);
@@ -184,17 +191,48 @@ void Belts::update_sensors(double time, const double* x, const double* accel) {
 void Belts::update_pretensioners(double time) {
   for (std::size_t i = 0; i < pretensioners_.size(); ++i) {
     Pretensioner& p = pretensioners_[i];
-    if (p.state != 0) continue;
-    const double t0 = p.def.sensors.empty() ? 0.0 : fired_at(p.def.sensors);
-    if (t0 >= 1e300 || time < t0 + p.def.time) continue;
-    p.state = 1, p.fire_time = t0 + p.def.time;
-    if (p.spring) {  // SBPRTY 2, 3: the spring switches at the firing time, and that is all
-      p.spring->set_active(p.spring_local, p.def.type == BeltPretensioner::Type::spring_on);
-      p.state = 2;
-      continue;
+    if (p.state == 0) {
+      const double t0 = p.def.sensors.empty() ? 0.0 : fired_at(p.def.sensors);
+      if (t0 >= 1e300 || time < t0 + p.def.time) continue;
+      p.state = 1, p.fire_time = t0 + p.def.time;
+      if (p.def.switches_spring()) {  // SBPRTY 2, 3: the spring switches at the firing time, and that is all
+        p.spring->set_active(p.spring_local, p.def.type == BeltPretensioner::Type::spring_on);
+        p.state = 2;
+        continue;
+      }
+      if (!p.spring) retractors_[p.def.retractor].pretensioner = static_cast<int>(i);  // the retractor types act there
     }
-    retractors_[p.def.retractor].pretensioner = static_cast<int>(i);
+    if (p.state == 1 && p.spring) shorten_spring(p, time);  // SBPRTY 9, from its firing cycle on
   }
+}
+
+void Belts::shorten_spring(Pretensioner& p, double time) {
+  // SBPRTY 9 (docs/theory/seatbelts.md "Pretensioners"): the spring's free length shortens by s >= 0
+  // such that the work of its force, 1/2 (T(0) + T(s)) s, makes up E(t - t_fire) less the work booked
+  // so far (the element pass books 1/2 (F^{n-1} + F^n) s of each shortening, which this counts);
+  // LMTPIN bounds the net shortening. A slack spring (T = 0) takes no work: it shortens until taut.
+  StructuralBlock& b = *p.spring;
+  const int e = p.spring_local;
+  if (b.deleted[e]) {  // failed (FD): nothing left to shorten
+    p.state = 2;
+    return;
+  }
+  const double tau = time - p.fire_time;
+  const double dE = p.curve(tau) - b.shortening_work(e);
+  const double room = p.def.lmtpin > 0.0 ? std::max(0.0, p.def.lmtpin - p.pulled) : 1e300;
+  double s = 0.0;
+  if (dE > 0.0 && room > 0.0) {
+    const double T0 = b.shortened_force(e, 0.0);
+    const auto h = [&](double q) { return dE - 0.5 * (T0 + b.shortened_force(e, q)) * q; };
+    // A bracket: dE / T0 for a taut spring (W(q) >= T0 q while T grows); doubled while the spring is slack.
+    double hi = std::min(room, T0 > 0.0 ? dE / T0 : 1e-9);
+    for (int k = 0; k < 200 && hi < room && h(hi) > 0.0; ++k) hi = std::min(room, 2.0 * hi);
+    s = root_down(h, 0.0, hi);
+  }
+  if (s > 0.0) b.shorten(e, s), p.pulled += s;
+  const bool pin_reached = p.def.lmtpin > 0.0 && p.pulled >= p.def.lmtpin * (1.0 - 1e-12);
+  // The stroke is done: the spring keeps its shortened free length (locked).
+  if (tau >= p.curve.x.back() || pin_reached) p.state = 2;
 }
 
 void Belts::update_retractor(Retractor& r, double time, double dt, double* x, double* v) {

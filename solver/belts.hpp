@@ -3,7 +3,8 @@
 // sensors, sliprings (capstan friction, length transfer between the two
 // strands), retractors (pay-out/reel-in of the first element's unstretched
 // length, locking by sensors + TDEL + PULL, force vs pull-out) and
-// pretensioners (pull-in vs time, force vs time). Runs once per cycle at
+// pretensioners (pull-in, force or energy vs time; springs switched or
+// shortened). Runs once per cycle at
 // t^{n+1} on x^{n+1}, before the element pass that turns the unstretched
 // lengths into forces (elements/seatbelt.hpp).
 
@@ -60,6 +61,8 @@ class Belts {
   int slipring_passes(int s) const { return rings_[s].passes; }
   int pretensioner_state(int p) const { return pretensioners_[p].state; }
   double pretensioner_fire_time(int p) const { return pretensioners_[p].fire_time; }
+  /// Net pull-in of a retractor type (1, 4, 5, 8), net shortening of the spring's free length (9).
+  double pretensioner_pulled(int p) const { return pretensioners_[p].pulled; }
   bool sensor_fired(int s) const { return sensors_[s].fired; }
   double sensor_fire_time(int s) const { return sensors_[s].fire_time; }
   /// Messages for the user (a strand that reached LMIN at a slipring, once).
@@ -111,13 +114,15 @@ class Belts {
     BeltPretensioner def;
     Curve curve;              ///< pull-in (1, 5), force (4) or energy (8) vs time since firing (constant beyond its ends)
     int state = 0;            ///< 0 waiting, 1 acting, 2 done
-    double fire_time = 0.0, pulled = 0.0, work = 0.0;  ///< pulled: net pull-in; work: type 8's work on the belt
-    StructuralBlock* spring = nullptr;  ///< types 2, 3: the block of the *ELEMENT_DISCRETE spring
+    double fire_time = 0.0, pulled = 0.0, work = 0.0;  ///< pulled: net pull-in (9: shortening); work: type 8's work on the belt
+    StructuralBlock* spring = nullptr;  ///< types 2, 3, 9: the block of the *ELEMENT_DISCRETE spring
     int spring_local = -1;
   };
 
   void update_sensors(double time, const double* x, const double* accel);
   void update_pretensioners(double time);
+  /// SBPRTY 9: this cycle's shortening of the spring's free length.
+  void shorten_spring(Pretensioner& p, double time);
   void update_retractor(Retractor& r, double time, double dt, double* x, double* v);
   void update_ring(Ring& s, double time, double dt, double* x, double* v);
   /// Passes strand `from`'s ring element (at LMIN) through ring s to the other

@@ -122,19 +122,30 @@ struct BeltSlipring {
 struct BeltPretensioner {
   /// SBPRTY: 1 pull-in vs time, 2 pre-loaded spring becomes active, 3 lock spring
   /// removed, 4 force vs time, 5 pull-in vs time with force limiter LMTFRC,
-  /// 8 energy vs time with force limiter (docs/theory/seatbelts.md).
-  enum class Type { pull_in = 1, spring_on = 2, spring_off = 3, force = 4, pull_in_limited = 5, energy = 8 };
+  /// 8 energy vs time with force limiter, 9 energy vs time buckle or anchor
+  /// (a spring shortens its free length) (docs/theory/seatbelts.md).
+  enum class Type {
+    pull_in = 1,
+    spring_on = 2,
+    spring_off = 3,
+    force = 4,
+    pull_in_limited = 5,
+    energy = 8,
+    energy_spring = 9
+  };
   int id = 0;
   Type type = Type::pull_in;
   std::array<int, 4> sensor_ids{};
   std::vector<int> sensors;           ///< into ModelBelts::sensors (resolved; empty: fires at TIME)
   int retractor_id = 0, retractor = -1;  ///< SBRID: the retractor (types 1, 4, 5, 8) ...
-  int discrete = -1;                  ///< ... or the *ELEMENT_DISCRETE spring (types 2, 3), into Model::discretes
+  int discrete = -1;                  ///< ... or the *ELEMENT_DISCRETE spring (types 2, 3, 9), into Model::discretes
   double time = 0.0;                  ///< delay after a sensor fires (no sensor: the firing time)
-  int ptlcid = 0, curve = -1;         ///< pull-in (1, 5), force (4) or energy (8) vs time; unused by 2, 3
-  double lmtfrc = 0.0;                ///< types 5, 8: force limit (0: none)
-  double lmtpin = 0.0;                ///< types 1, 4, 5, 8: pull-in limit (0: none)
-  bool acts_on_spring() const { return type == Type::spring_on || type == Type::spring_off; }
+  int ptlcid = 0, curve = -1;         ///< pull-in (1, 5), force (4) or energy (8, 9) vs time; unused by 2, 3
+  double lmtfrc = 0.0;                ///< types 4, 5, 8: force limit (0: none)
+  double lmtpin = 0.0;                ///< types 1, 4, 5, 8: pull-in limit; 9: shortening limit (0: none)
+  bool acts_on_spring() const { return switches_spring() || type == Type::energy_spring; }
+  /// Types 2 and 3: the spring is switched on or off at firing, and that is all.
+  bool switches_spring() const { return type == Type::spring_on || type == Type::spring_off; }
   SourceLoc loc;
 };
 

@@ -366,6 +366,7 @@ void Simulation::evaluate_forces(double dt_taken) {
     energies_.hourglass += r.hourglass_energy;
     energies_.eroded += r.eroded_energy;
     energies_.internal -= r.eroded_energy;
+    work_booked_ += r.device_work;  // SBPRTY 9: the work of a shortened spring's force over its shortening
     dt_min = std::min(dt_min, r.dt_min);
   }
   choose_next_dt(dt_min);  // before contact: SOFT = 1 takes its stiffness from the step about to be taken

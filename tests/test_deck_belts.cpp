@@ -109,8 +109,8 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   // Orientation-dependent friction on the slipring.
   e = errors_of(d, belt_deck("", "", cols({"1", "2", "3", "0.3", "3", "", "", "4"}) + cols({"0.5"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_SLIPRING", "k", "not computed")) << test::dump(e);
-  // Pretensioner types that are not computed (6, 7, 9), and limits on the types they do not apply to.
-  for (const char* t : {"6", "7", "9"}) {
+  // Pretensioner types that are not computed (6, 7), and limits on the types they do not apply to.
+  for (const char* t : {"6", "7"}) {
     e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", t, "1"}) + cols({"1", "0.5", "9"})));
     EXPECT_TRUE(
         has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbprty", fmt::format("SBPRTY {} is not computed", t)))
@@ -122,6 +122,41 @@ TEST(DeckBelts, RefusesWhatIsNotComputed) {
   // SBPRTY 2/3 name an *ELEMENT_DISCRETE spring: a retractor id that is no spring is refused.
   e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "3", "1"}) + cols({"1", "0.5"})));
   EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbrid", "*ELEMENT_DISCRETE 1")) << test::dump(e);
+}
+
+/// A translational spring *ELEMENT_DISCRETE 6 (nodes 2-3) of part 2 beside the belt.
+const std::string kSpring = "*ELEMENT_DISCRETE\n" + cols({"6", "2", "2", "3"}, 8) + "*PART\ncable\n" + cols({"2", "5", "6"}) +
+                            "*SECTION_DISCRETE\n" + cols({"5", "0"}) + "*MAT_SPRING_ELASTIC\n" + cols({"6", "1.0"});
+
+TEST(DeckBelts, Type9BuckleSpringPretensioner) {
+  // SBPRTY 9 (energy vs time, buckle or anchor): SBRID is the spring, PTLCID the energy curve,
+  // LMTPIN the shortening limit.
+  TempDir d;
+  const Model m =
+      read_text(d, belt_deck(kSpring + "*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "9"}) +
+                             cols({"6", "0.25", "9", "0.0", "4.0"})));
+  ASSERT_EQ(m.belts.pretensioners.size(), 2u);
+  const BeltPretensioner& p = m.belts.pretensioners[1];
+  EXPECT_EQ(p.type, BeltPretensioner::Type::energy_spring);
+  EXPECT_TRUE(p.acts_on_spring());
+  EXPECT_FALSE(p.switches_spring());
+  EXPECT_EQ(p.discrete, 0);
+  EXPECT_EQ(p.retractor, -1);
+  EXPECT_GE(p.curve, 0);
+  EXPECT_DOUBLE_EQ(p.time, 0.25);
+  EXPECT_DOUBLE_EQ(p.lmtpin, 4.0);
+  // SBRID must be an *ELEMENT_DISCRETE: the retractor 1 is not.
+  auto e = errors_of(d, belt_deck("*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "9"}) + cols({"1", "0.0", "9"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "sbrid", "*ELEMENT_DISCRETE 1 (the spring of SBPRTY 2, 3 and 9)"))
+      << test::dump(e);
+  // The energy curve is required.
+  e = errors_of(d, belt_deck(kSpring + "*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "9"}) + cols({"6", "0.0"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "ptlcid", "is required")) << test::dump(e);
+  // LMTFRC: "types 4 through 8" in the field description: refused on 9, naming the field.
+  e = errors_of(d, belt_deck(kSpring + "*ELEMENT_SEATBELT_PRETENSIONER\n" + cols({"2", "9"}) +
+                             cols({"6", "0.0", "9", "2.0"})));
+  EXPECT_TRUE(has_error(e, 0, "*ELEMENT_SEATBELT_PRETENSIONER", "lmtfrc", "LMTFRC applies to SBPRTY 4, 5 and 8"))
+      << test::dump(e);
 }
 
 TEST(DeckBelts, RetractorFindsItsStoredElements) {
