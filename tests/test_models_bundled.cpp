@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cmath>
 #include <fstream>
@@ -260,16 +261,27 @@ TEST_P(BundledModel, HasTheNamedReferencePointsAndTwentyMusclesPerSideInNeckAndL
   for (const char* name : {"HEAD_CG", "NASION", "FOREHEAD", "TRAGION_L", "TRAGION_R", "T1", "T8", "T12", "STERNUM_UPPER",
                            "STERNUM_MID", "STERNUM_LOWER", "SPINE_UPPER", "SPINE_MID", "SPINE_LOWER", "H_POINT"})
     EXPECT_TRUE(l.named.count(name)) << name;
-  // a neck muscle reaches above C7/T1, a lumbar one below the L3/L4 level; sides by y
+  // a muscle is a part of *MAT_MUSCLE trusses (a chain through via points is one muscle); a neck
+  // muscle reaches above C7/T1, a lumbar one below the L3/L4 level; sides by y
   const double z_c7 = l.at("C7_T1")[2], z_l34 = l.at("L3_L4")[2];
-  std::map<std::string, int> count;
+  std::map<int, std::array<double, 3>> span;  // part index -> max z, min z, sum y
   for (std::size_t e = 0; e < l.model.beams.size(); ++e) {
-    const Part& p = l.model.parts[static_cast<std::size_t>(l.model.beams.part_index[e])];
+    const int pi = l.model.beams.part_index[e];
+    const Part& p = l.model.parts[static_cast<std::size_t>(pi)];
     if (l.model.materials[static_cast<std::size_t>(p.material_index)].keyword.find("MUSCLE") == std::string::npos) continue;
-    const Vec3 a = l.x(l.model.beams.nodes[e][0]), b = l.x(l.model.beams.nodes[e][1]);
-    const std::string side = a[1] + b[1] > 0 ? "L" : "R";
-    if (std::max(a[2], b[2]) > z_c7) ++count["neck_" + side];
-    if (std::min(a[2], b[2]) < z_l34) ++count["lumbar_" + side];
+    auto [it, fresh] = span.try_emplace(pi, std::array<double, 3>{-1e30, 1e30, 0.0});
+    for (int a = 0; a < 2; ++a) {
+      const Vec3 x = l.x(l.model.beams.nodes[e][static_cast<std::size_t>(a)]);
+      it->second[0] = std::max(it->second[0], x[2]);
+      it->second[1] = std::min(it->second[1], x[2]);
+      it->second[2] += x[1];
+    }
+  }
+  std::map<std::string, int> count;
+  for (const auto& [pi, sp] : span) {
+    const std::string side = sp[2] > 0 ? "L" : "R";
+    if (sp[0] > z_c7) ++count["neck_" + side];
+    if (sp[1] < z_l34) ++count["lumbar_" + side];
   }
   std::printf("%s muscles: neck %d/%d, lumbar %d/%d (left/right)\n", GetParam(), count["neck_L"], count["neck_R"],
               count["lumbar_L"], count["lumbar_R"]);

@@ -31,12 +31,14 @@ NECK = [
     ("SCALENUS_ANTERIOR", ("T1", "first_rib"), ("C4", "transverse"), 80, 1),
     ("SCALENUS_MEDIUS", ("T1", "first_rib_lat"), ("C3", "transverse"), 90, 1),
     ("SCALENUS_POSTERIOR", ("T1", "transverse"), ("C5", "transverse"), 60, -1),
-    ("LEVATOR_SCAPULAE_1", ("T1", "scapula"), ("C1", "transverse"), 70, -1),
-    ("LEVATOR_SCAPULAE_2", ("T1", "scapula"), ("C3", "transverse"), 70, -1),
-    ("MULTIFIDUS_C_1", ("C6", "transverse"), ("C4", "spinous"), 25, -1),
-    ("MULTIFIDUS_C_2", ("C7", "transverse"), ("C5", "spinous"), 25, -1),
-    ("MULTIFIDUS_C_3", ("T1", "transverse"), ("C6", "spinous"), 25, -1),
-    ("MULTIFIDUS_C_4", ("C5", "transverse"), ("C3", "spinous"), 25, -1),
+    ("LEVATOR_SCAPULAE_1", ("T1", "scapula"), ("C1", "transverse"), 100, -1),
+    ("LEVATOR_SCAPULAE_2", ("T1", "scapula"), ("C3", "transverse"), 100, -1),
+    ("MULTIFIDUS_C_1", ("C6", "transverse"), ("C4", "spinous"), 60, -1),
+    ("MULTIFIDUS_C_2", ("C7", "transverse"), ("C5", "spinous"), 60, -1),
+    ("MULTIFIDUS_C_3", ("T1", "transverse"), ("C6", "spinous"), 60, -1),
+    ("MULTIFIDUS_C_4", ("C5", "transverse"), ("C3", "spinous"), 60, -1),
+    ("SEMISPINALIS_CERVICIS", ("T2", "transverse"), ("C2", "spinous"), 120, -1),
+    ("SPLENIUS_CERVICIS", ("T3", "spinous"), ("C2", "transverse"), 60, -1),
     ("RECTUS_CAPITIS_POSTERIOR", ("C2", "spinous"), ("HEAD", "occiput_inf"), 50, -1),
     ("OBLIQUUS_CAPITIS_SUPERIOR", ("C1", "transverse"), ("HEAD", "occiput_lat"), 40, -1),
 ]
@@ -72,8 +74,8 @@ HEAD_POINTS = {"mastoid": (-10, 45, 15), "occiput_sup": (-45, 20, 35), "occiput_
 
 
 class MuscleLine:
-    def __init__(self, name, side, pid, n1, n2, pcsa, role, region, head):
-        self.name, self.side, self.pid, self.nodes = name, side, pid, (n1, n2)
+    def __init__(self, name, side, pid, nodes, pcsa, role, region, head):
+        self.name, self.side, self.pid, self.nodes = name, side, pid, list(nodes)
         self.pcsa, self.role, self.region, self.head = pcsa, role, region, head
 
 
@@ -138,15 +140,36 @@ def add(body):
             p = c + s * flip * np.array(VERTEBRA_POINTS[point])
         return body.point(P.vertebra_part(owner), p)
 
+    # The spine's bodies from the pelvis up. A muscle spanning several levels runs through a via point on
+    # each vertebra between its ends (a chain of trusses in one *PART_AVERAGED part, one force): a
+    # straight line from T1 to the skull would cut in front of the cervical spine as the neck flexes
+    # and turn an extensor into a flexor.
+    chain = ["PELVIS"] + [f"L{k}" for k in range(5, 0, -1)] + [f"T{k}" for k in range(12, 0, -1)] + \
+        [f"C{k}" for k in range(7, 0, -1)] + ["HEAD"]
+
+    def via_points(a, b, pa, pb):
+        if a not in chain or b not in chain:
+            return []
+        ia, ib = chain.index(a), chain.index(b)
+        step = 1 if ib > ia else -1
+        out = []
+        for k in range(ia + step, ib, step):
+            c = vertebra(chain[k])
+            t = (c[2] - pa[2]) / (pb[2] - pa[2]) if abs(pb[2] - pa[2]) > 1e-9 else 0.5
+            if 0.05 < t < 0.95:  # a vertebra beside the muscle's span, not between its ends, takes no via
+                out.append(body.point(P.vertebra_part(chain[k]), pa + t * (pb - pa)))
+        return out
+
     pid = P.MUSCLE0
     for region, table in (("neck", NECK), ("lumbar", LUMBAR)):
         for side in ("L", "R"):
             for name, (o_body, o_pt), (i_body, i_pt), pcsa, role in table:
                 pid += 1
                 n1, n2 = attach(o_body, o_pt, side), attach(i_body, i_pt, side)
-                if np.linalg.norm(m.coords(n1) - m.coords(n2)) < 5 * s:
+                if np.linalg.norm(m.coords(n1) - m.coords(n2)) < 5 * s:  # noqa: E501
                     raise ValueError(f"muscle {name}_{side}: origin and insertion coincide")
-                body.muscles.append(MuscleLine(f"{name}_{side}", side, pid, n1, n2, pcsa * s * s, role, region,
+                nodes = [n1] + via_points(o_body, i_body, m.coords(n1), m.coords(n2)) + [n2]
+                body.muscles.append(MuscleLine(f"{name}_{side}", side, pid, nodes, pcsa * s * s, role, region,
                                                i_body == "HEAD"))
 
 
@@ -158,9 +181,14 @@ def muscle_cards(body):
     for mu in body.muscles:
         sec = P.S_MUSCLE0 + (mu.pid - P.MUSCLE0)
         out.append(f"*SECTION_BEAM\n{row([sec, 3])}{row([round(mu.pcsa, 3)])}")
-        out.append(f"*PART\n{mu.name}\n{row([mu.pid, sec, P.M_MUSCLE])}")
-    out.append("*ELEMENT_BEAM\n" + "".join(f"{1000000 + k:8d}{mu.pid:8d}{mu.nodes[0]:8d}{mu.nodes[1]:8d}\n"
-                                           for k, mu in enumerate(body.muscles, start=eid)))
+        kw = "PART_AVERAGED" if len(mu.nodes) > 2 else "PART"
+        out.append(f"*{kw}\n{mu.name}\n{row([mu.pid, sec, P.M_MUSCLE])}")
+    rows = []
+    for mu in body.muscles:
+        for a, b in zip(mu.nodes[:-1], mu.nodes[1:]):
+            rows.append(f"{1000000 + eid:8d}{mu.pid:8d}{a:8d}{b:8d}\n")
+            eid += 1
+    out.append("*ELEMENT_BEAM\n" + "".join(rows))
     return "".join(out)
 
 
@@ -169,14 +197,19 @@ def controllers(body, preset):
     the skull), cervical (C4 against T1, sagittal) and lumbar (T12 against the pelvis, sagittal; not the
     abdominal wall)."""
     label = {1: "attentive", 2: "inattentive"}[preset]
+    # The model's own presets on PRESET 0 cards: hbm's PRESET 1/2 impose a co-contraction of 0.4/0.1 on
+    # every driven muscle, whose compression buckles this model's cervical column (measured: C4 flexed
+    # 38 degrees against T1 within 40 ms of a gravity run); resting tone here is a few per cent.
+    delay, gain, cocon = {1: (20.0, 1.0, 0.05), 2: (60.0, 0.25, 0.02)}[preset]
     s3 = body.s ** 3
+    g3 = s3 * gain
     out = [f"*KEYWORD\n*TITLE\nhbm occupant {body.t.name}: posture controllers, {label} preset\n",
            "$ Include after the model. Gains: docs/models.md; presets: docs/controllers.md.\n"]
     oc_node = next(j for j in body.joints if j["name"] == "OC-C1")["nodes"][0]
-    # 1: head in space; demand a moment (kN mm = N m): KP 20 N m/rad, KI 0.01 N m/(rad ms), KD 2 N m s/rad
+    # 1: head in space; demand a moment (kN mm = N m): KP 10 N m/rad, KI 5 N m/(rad s), KD 0.2 N m s/rad
     out.append("*HBM_CONTROLLER_PID_TITLE\nhead in space\n" + row([1, P.HEAD, 0, 0, 0.0]) +
-               row([20.0 * s3, 0.01 * s3, 2000.0 * s3, None, 5.0, -20.0 * s3, 20.0 * s3]) +
-               row([25.0, 10.0, 40.0, 0.05, preset]) + row([1, 3.0, oc_node]))
+               row([10.0 * g3, 0.005 * g3, 200.0 * g3, None, 10.0, -20.0 * s3, 20.0 * s3]) +
+               row([delay, 10.0, 40.0, cocon, 0]) + row([1, 3.0, oc_node]))
     out.append("*HBM_CONTROLLER_MUSCLES\n" + row([1]) + "".join(row([mu.pid, mu.role]) for mu in body.muscles
                                                                 if mu.region == "neck" and mu.head))
     # 2: cervical spine, C4 against T1, sagittal; 3: lumbar, T12 against the pelvis, sagittal (table rows)
@@ -186,7 +219,8 @@ def controllers(body, preset):
             (3, "lumbar spine (T12 against the pelvis)", P.vertebra_part("T12"), P.PELVIS, "lumbar",
              lambda mu: not mu.name.startswith(ABDOMINAL_WALL))):
         out.append(f"*HBM_CONTROLLER_PID_TITLE\n{title}\n" + row([cid, pid, ref, 2, 0.0]) +
-                   row([5.0, 0.0005, 500.0, None, 5.0, -1.0, 1.0]) + row([25.0, 10.0, 40.0, 0.05, preset]))
+                   row([3.0 * gain, 0.0003 * gain, 50.0 * gain, None, 10.0, -1.0, 1.0]) +
+                   row([delay, 10.0, 40.0, cocon, 0]))
         out.append("*HBM_CONTROLLER_MUSCLES\n" + row([cid]) + "".join(
             row([mu.pid, mu.role, 1.0]) for mu in body.muscles if mu.region == region and pick(mu)))
     out.append("*END\n")
