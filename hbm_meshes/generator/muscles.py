@@ -11,7 +11,7 @@ import numpy as np
 
 import parts as P
 from kfile import row
-from layout import CERVICAL, THORACIC
+from layout import THORACIC
 
 # name, origin, insertion, PCSA, role (flexor +1 / extensor -1 in the sagittal plane), head-inserting
 NECK = [
@@ -166,7 +166,7 @@ def add(body):
             for name, (o_body, o_pt), (i_body, i_pt), pcsa, role in table:
                 pid += 1
                 n1, n2 = attach(o_body, o_pt, side), attach(i_body, i_pt, side)
-                if np.linalg.norm(m.coords(n1) - m.coords(n2)) < 5 * s:  # noqa: E501
+                if np.linalg.norm(m.coords(n1) - m.coords(n2)) < 5 * s:
                     raise ValueError(f"muscle {name}_{side}: origin and insertion coincide")
                 nodes = [n1] + via_points(o_body, i_body, m.coords(n1), m.coords(n2)) + [n2]
                 body.muscles.append(MuscleLine(f"{name}_{side}", side, pid, nodes, pcsa * s * s, role, region,

@@ -75,7 +75,7 @@ def main():
     out = a.out or os.path.dirname(os.path.abspath(a.inputs))
     os.makedirs(out, exist_ok=True)
     body, report = build(targets)
-    deck = write_model(body, None, report)
+    deck = write_model(body)
     base = os.path.join(out, targets.name)
     with open(base + ".k", "w") as f:
         f.write(deck.text())
