@@ -230,32 +230,27 @@ class DiscreteBlock final : public StructuralBlock {
   /// S * law with the section's clearance and dynamic magnification.
   /// Called once per element and step: a law with history updates its state.
   double section_force(int e, double dl, double rate, double speed) {
-    double F = 0.0;
-    if (opt_.cl > 0.0) {
-      if (dl <= -opt_.cl) F = std::min(law_value(e, dl + opt_.cl, rate), 0.0);
-    } else {
-      F = law_value(e, dl, rate);
-    }
-    return scale_[e] * F * magnification(speed);
+    return scale_[e] * through_clearance(dl, [&](double u) { return law_value(e, u, rate); }) * magnification(speed);
   }
   /// The section's force at deflection dl without rate effects, the law's history unchanged.
   double static_force(int e, double dl) const {
-    const auto value = [&](double u) {
+    const double F = through_clearance(dl, [&](double u) {
       if constexpr (kHistory) {
         Point p = point_[e];
         return law_.force(p, u);
       } else {
         return law_.force(u, 0.0);
       }
-    };
-    double F = 0.0;
-    if (opt_.cl > 0.0) {
-      if (dl <= -opt_.cl) F = std::min(value(dl + opt_.cl), 0.0);
-    } else {
-      F = value(dl);
-    }
+    });
     bool limited = false;
     return scale_[e] * F + limit_force(e, dl, limited);
+  }
+  /// The law `value` seen through the section's clearance CL: with CL > 0 only a compression beyond CL
+  /// acts, shifted by it.
+  template <class Value>
+  double through_clearance(double dl, Value&& value) const {
+    if (opt_.cl > 0.0) return dl <= -opt_.cl ? std::min(value(dl + opt_.cl), 0.0) : 0.0;
+    return value(dl);
   }
   /// CDL/TDL: past a limit a penalty spring of kDeflectionLimitFactor times the
   /// element's stiffness bound resists the excess deflection.

@@ -50,8 +50,8 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
   belt_ids_ = mb.elements.id;
   nodes_ = mb.elements.nodes;
   const auto ref = [&](int el, int node) { return ref_of(el, node); };
-  for (const BeltSensor& s : mb.sensors) sensors_.push_back({s});
   const auto curve_or_none = [&](int k) { return k >= 0 ? m.curves[static_cast<std::size_t>(k)] : Curve{}; };
+  for (const BeltSensor& s : mb.sensors) sensors_.push_back({s});
   for (const BeltSlipring& s : mb.sliprings) {
     Ring ring;
     ring.def = s, ring.a = ref(s.element1, s.node), ring.b = ref(s.element2, s.node);
@@ -72,7 +72,7 @@ void Belts::setup(const Model& m, const std::vector<std::unique_ptr<StructuralBl
     retractor_ids_.push_back(r.id);
   }
   for (const BeltPretensioner& p : mb.pretensioners) {
-    Pretensioner pt{p, p.curve >= 0 ? m.curves[static_cast<std::size_t>(p.curve)] : Curve{}};
+    Pretensioner pt{p, curve_or_none(p.curve)};
     if (p.acts_on_spring()) {
       for (const auto& b : blocks)
         if (b->kind == StructuralKind::discrete)

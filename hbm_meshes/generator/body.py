@@ -13,6 +13,13 @@ RIB_SHARE = 0.55  # rib height over the vertebral spacing (13 mm in the adult ma
 THIGH_CUT = 0.035  # fraction of stature ahead of the hip joints: the thighs' roots
 
 
+def ring_faces(levels, ring):
+    """The quads on a closed ring of section points between consecutive levels (the outer faces of an
+    extruded section, in level order, then around the ring)."""
+    return [(lo[ring[k]], lo[ring[(k + 1) % len(ring)]], hi[ring[(k + 1) % len(ring)]], hi[ring[k]])
+            for lo, hi in zip(levels[:-1], levels[1:]) for k in range(len(ring))]
+
+
 class RigidBody:
     def __init__(self, pid, name, segment, centre, gyration):
         self.pid, self.name, self.segment = pid, name, segment
@@ -115,10 +122,7 @@ class Body:
         for q in quads:  # the seat face under the buttocks (normal -z) and the shoulders' top (normal +z)
             self.skin.append(tuple(levels[0][p] for p in reversed(q)))
             self.skin.append(tuple(levels[-1][p] for p in q))
-        for i in range(len(levels) - 1):  # outer faces, outward normal (ring order is counter-clockwise)
-            for k in range(len(skin_ring)):
-                a_, b_ = skin_ring[k], skin_ring[(k + 1) % len(skin_ring)]
-                self.skin.append((levels[i][a_], levels[i][b_], levels[i + 1][b_], levels[i + 1][a_]))
+        self.skin.extend(ring_faces(levels, skin_ring))
         # Segment of each node: below L5/S1, the flesh ahead of the hip joints' plane (x > 0) and below
         # the hip joints is the thighs' (Zatsiorsky's standing cut through the hip joint leaves the
         # buttocks to the thigh; seated, that plane turns with the thigh); above, torso (C7 to the
@@ -236,11 +240,7 @@ class Body:
         for i in range(len(levels) - 1):
             for q in quads:
                 m.element(P.NECK_FLESH, [levels[i][p] for p in q] + [levels[i + 1][p] for p in q])
-        skin_ring = rings[-1]
-        for i in range(len(levels) - 1):
-            for k in range(len(skin_ring)):
-                a_, b_ = skin_ring[k], skin_ring[(k + 1) % len(skin_ring)]
-                self.skin.append((levels[i][a_], levels[i][b_], levels[i + 1][b_], levels[i + 1][a_]))
+        self.skin.extend(ring_faces(levels, rings[-1]))
         for ids in levels:
             self.seg("head_neck", ids)
         self.cervical_centre = {}
@@ -313,10 +313,7 @@ class Body:
             for k in range(n_theta):
                 a_, b_ = inner[k], inner[(k + 1) % n_theta]
                 m.element(bone, [levels[i][a_], levels[i + 1][a_], levels[i + 1][b_], levels[i][b_]])
-            outer = rings[-1]
-            for k in range(n_theta):
-                a_, b_ = outer[k], outer[(k + 1) % n_theta]
-                self.skin.append((levels[i][a_], levels[i][b_], levels[i + 1][b_], levels[i + 1][a_]))
+        self.skin.extend(ring_faces(levels, rings[-1]))
         for ids in levels:
             self.seg(segment, ids)
         return levels

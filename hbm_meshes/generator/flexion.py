@@ -13,7 +13,7 @@ import numpy as np
 
 import parts as P
 from kfile import curve, element_rows, node_rows, row
-from write import joint_cards
+from write import joint_cards, part_inertia_card
 
 RAMP, END = 1000.0, 1500.0
 BODY_MASS = 0.02  # kg, each body of the chain
@@ -47,10 +47,7 @@ def flexion_deck(body, angle):
         # light bodies: the chain then has no slow swinging mode, and the joints' damping over-damps it
         total, inertia = BODY_MASS, BODY_MASS * (10.0 * body.s) ** 2 * np.eye(3)
         mat = T1_FIXED_MAT if pid == P.vertebra_part("T1") else P.M_RIGID
-        out.append(f"*PART_INERTIA\n{p.title}\n" + row([pid, p.section, mat]) +
-                   row([float(c[0]), float(c[1]), float(c[2]), float(total), 0, 0]) +
-                   row([float(inertia[0, 0]), float(inertia[0, 1]), float(inertia[0, 2]), float(inertia[1, 1]),
-                        float(inertia[1, 2]), float(inertia[2, 2])]) + row([0.0] * 6))
+        out.append(part_inertia_card(p, mat, total, c, inertia))
     for kind, kw in (("solid", "ELEMENT_SOLID"), ("shell", "ELEMENT_SHELL")):
         rows = [(eid, pid, ns) for pid in pids for eid, ns in mesh.parts[pid].elements if mesh.parts[pid].kind == kind]
         if rows:

@@ -65,6 +65,14 @@ def moment_curve(lcid, law, key, s3, sign_ext, title):
     return curve(lcid, pts, title)
 
 
+def part_inertia_card(p, material, total, c, inertia):
+    """*PART_INERTIA of part p: its mass `total` at centre c with the 3 x 3 `inertia` about c, at rest."""
+    return (f"*PART_INERTIA\n{p.title}\n" + row([p.pid, p.section, material]) +
+            row([float(c[0]), float(c[1]), float(c[2]), float(total), 0, 0]) +
+            row([float(inertia[0, 0]), float(inertia[0, 1]), float(inertia[0, 2]), float(inertia[1, 1]),
+                 float(inertia[1, 2]), float(inertia[2, 2])]) + row([0.0] * 6))
+
+
 def joint_cards(body, joints, damping=None):
     """The joints with their coordinate systems, generalized stiffness and curves (JID = CID = position in
     body.joints + 1). `damping` (N m s/rad) replaces the laws' damping (the flexion test's settling)."""
@@ -130,11 +138,7 @@ def write_model(body):
     for pid in sorted(mesh.parts):
         p = mesh.parts[pid]
         if pid in body.bodies:
-            total, c, inertia = body.bodies[pid].inertia
-            d.kw("PART_INERTIA", f"{p.title}\n", row([pid, p.section, p.material]),
-                 row([float(c[0]), float(c[1]), float(c[2]), float(total), 0, 0]),
-                 row([float(inertia[0, 0]), float(inertia[0, 1]), float(inertia[0, 2]), float(inertia[1, 1]),
-                      float(inertia[1, 2]), float(inertia[2, 2])]), row([0.0] * 6))
+            d.parts.append(part_inertia_card(p, p.material, *body.bodies[pid].inertia))
         else:
             d.kw("PART", f"{p.title}\n", row([pid, p.section, p.material]))
     for kind, kw, width in (("solid", "ELEMENT_SOLID", 8), ("shell", "ELEMENT_SHELL", 4), ("beam", "ELEMENT_BEAM", 3)):
