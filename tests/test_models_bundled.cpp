@@ -11,12 +11,14 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "decks/deck_reader.hpp"
+#include "materials/muscle/params.hpp"
 #include "solver/rotation.hpp"
 #include "solver/simulation.hpp"
 
@@ -288,6 +290,128 @@ TEST_P(BundledModel, HasTheNamedReferencePointsAndTwentyMusclesPerSideInNeckAndL
   for (const char* k : {"neck_L", "neck_R", "lumbar_L", "lumbar_R"}) EXPECT_GE(count[k], 20) << k;  // the 20
 }
 
+
+// The moment a muscle part exerts at full excitation on the body above a spinal level: its force
+// Fmax = PIS A (*MAT_MUSCLE with constant SVS, SVR: no force-length or -velocity factor) along the truss
+// of its chain that crosses the level's height, pulling the upper end down the chain, about the joint
+// centre. kN mm = N m. Empty when the part does not cross the level.
+struct FullPull {
+  Vec3 moment;  // kN mm = N m
+  double fmax;  // kN
+};
+std::optional<FullPull> full_pull(const Loaded& l, int part_index, const Vec3& joint) {
+  const Part& p = l.model.parts[static_cast<std::size_t>(part_index)];
+  const double area = l.model.beam_sections[static_cast<std::size_t>(p.section_index)].a;
+  const double pis = std::get<MatMuscleParams>(l.model.materials[static_cast<std::size_t>(p.material_index)].params).pis;
+  for (std::size_t e = 0; e < l.model.beams.size(); ++e) {
+    if (l.model.beams.part_index[e] != part_index) continue;
+    Vec3 a = l.x(l.model.beams.nodes[e][0]), b = l.x(l.model.beams.nodes[e][1]);
+    if ((a[2] - joint[2]) * (b[2] - joint[2]) >= 0) continue;
+    if (a[2] < b[2]) std::swap(a, b);
+    const double len = std::sqrt(std::pow(b[0] - a[0], 2) + std::pow(b[1] - a[1], 2) + std::pow(b[2] - a[2], 2));
+    Vec3 f, r;
+    for (int i = 0; i < 3; ++i) f[i] = pis * area * (b[i] - a[i]) / len, r[i] = a[i] - joint[i];
+    return FullPull{{r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]}, pis * area};
+  }
+  return std::nullopt;
+}
+
+// The cervical (C4 against T1) and lumbar (T12 against the pelvis) controllers drive table rows: a
+// flexion-extension row (AXIS 2, DIR +1 flexors, -1 extensors) and a lateral-bending row (AXIS 1, DIR +1
+// right side, -1 left side). At the level each controller spans (C7/T1, L3/L4), every driven muscle
+// crossing it must turn the upper body the way its rows say, with a moment arm of at least 4 mm (scaled
+// with stature) in the sagittal plane: an "extensor" whose line passes through the joint would make
+// the controller push on nothing. And the extensors driven there (table and head-in-space rows) must
+// hold the body above the level flexed 30 degrees against gravity, as a seated person can.
+TEST_P(BundledModel, DrivenMusclesPullAsTheirRowsSayAndHoldThirtyDegreesOfFlexion) {
+  const Loaded& l = load(GetParam());
+  const double s = l.inputs["stature"].get<double>() / 1750.0;
+  struct Level {
+    int controller;
+    const char* joint;
+    std::set<int> above;  // segment sets above the level
+  };
+  for (const Level& lv : {Level{2, "C7_T1", {1}}, Level{3, "L3_L4", {1, 2, 11, 12, 13, 21, 22, 23}}}) {
+    const Vec3 j = l.at(lv.joint);
+    std::map<int, int> rows_checked;  // AXIS component -> rows
+    std::set<int> extensors;          // driven part indices with an extension moment here
+    double extension = 0;
+    for (const PostureController& c : l.model.controllers.pid)
+      for (const ControlledMuscle& row : c.muscles) {
+        const std::optional<FullPull> pull = full_pull(l, row.part_index, j);
+        if (!pull) continue;
+        const Vec3& m = pull->moment;
+        if (m[1] < 0 && extensors.insert(row.part_index).second) extension -= m[1];
+        if (c.id != lv.controller) continue;
+        const std::string& name = l.model.parts[static_cast<std::size_t>(row.part_index)].title;
+        ASSERT_TRUE(row.axis == 0 || row.axis == 1) << name;
+        EXPECT_GT(row.dir * m[static_cast<std::size_t>(row.axis)], 0.0) << name << " axis " << row.axis + 1;
+        if (row.axis == 1) {
+          EXPECT_GE(std::abs(m[1]) / pull->fmax, 4.0 * s) << name << ": sagittal moment arm (mm)";
+        }
+        ++rows_checked[row.axis];
+      }
+    EXPECT_GE(rows_checked[0], 10) << lv.joint;  // lateral rows: both sides' muscles crossing the level
+    EXPECT_GE(rows_checked[1], 10) << lv.joint;
+    // the gravity moment of the body above the level when it is flexed 30 degrees forward about the joint
+    const MassMoment mm = segment_mass(l, lv.above);
+    const Vec3 c = mm.centre();
+    const double dx = c[0] - j[0], dz = c[2] - j[2], q = M_PI / 6;
+    const double lever = dx * std::cos(q) + dz * std::sin(q);
+    const double gravity = mm.m * 9.81e-3 * lever;  // kg mm/ms^2 mm = N m
+    std::printf("%s %s: extensors %.2f N m at full excitation; gravity flexed 30 deg %.2f N m (%.2f kg, lever %.1f mm)\n",
+                GetParam(), lv.joint, extension, gravity, mm.m, lever);
+    EXPECT_GT(extension, gravity) << lv.joint;
+  }
+}
+
+// The active files put a joint torque actuator (*HBM_CONTROLLER_TORQUE) at every spinal joint, OC/C1
+// to L5/S1: on the body above, reacting on the one below, about all three axes. Each must be stiffer
+// than gravity's destabilising stiffness m g h of what it carries (everything above the joint's height,
+// at distance h from the joint), or the column above it would fall over from its settled posture.
+TEST_P(BundledModel, ActiveFilesHoldEverySpinalLevelStifferThanGravity) {
+  const Loaded& l = load(GetParam());
+  const std::vector<double>& mass = l.sim->nodal_mass();
+  const RigidBodies& rb = l.sim->rigid_bodies();
+  // the spine from the top (hbm_meshes/generator/parts.py): head, C1-C7, T1-T12, L1-L5, pelvis
+  std::vector<int> chain = {1};
+  for (int k = 21; k <= 27; ++k) chain.push_back(k);
+  for (int k = 31; k <= 42; ++k) chain.push_back(k);
+  for (int k = 51; k <= 55; ++k) chain.push_back(k);
+  chain.push_back(11);
+  std::set<int> held;  // part ids of the bodies the actuators turn
+  for (const TorqueActuator& ta : l.model.controllers.torque) {
+    const JointStiffness* js = nullptr;
+    for (const JointStiffness& j : l.model.rigid.joint_stiffnesses)
+      if ((j.part_a == ta.part_index && j.part_b == ta.prox_part_index) ||
+          (j.part_b == ta.part_index && j.part_a == ta.prox_part_index))
+        js = &j;
+    ASSERT_NE(js, nullptr) << ta.title << ": not at a joint";
+    ASSERT_GE(js->joint_index, 0) << ta.title;
+    const Vec3 centre = l.x(l.model.rigid.joints[static_cast<std::size_t>(js->joint_index)].nodes[0]);
+    const auto k = std::find(chain.begin(), chain.end(), part_id(l.model, ta.part_index));
+    ASSERT_TRUE(k != chain.end() && k + 1 != chain.end()) << ta.title;
+    EXPECT_EQ(part_id(l.model, ta.prox_part_index), *(k + 1)) << ta.title << ": reacts on the body below";
+    MassMoment above;
+    for (std::size_t n = 0; n < mass.size(); ++n)
+      if (l.x(static_cast<int>(n))[2] > centre[2]) above.add(mass[n], l.x(static_cast<int>(n)));
+    for (std::size_t b = 0; b < rb.size(); ++b)
+      if (!rb.body(b).parts.empty() && part_id(l.model, rb.body(b).parts[0]) != 900 && rb.body(b).centre0[2] > centre[2])
+        above.add(rb.body(b).mass, rb.body(b).centre0);
+    const Vec3 c = above.centre();
+    const double h = std::sqrt(std::pow(c[0] - centre[0], 2) + std::pow(c[1] - centre[1], 2) + std::pow(c[2] - centre[2], 2));
+    const double mgh = above.m * 9.81e-3 * h;  // kN mm per rad = N m per rad
+    for (const TorqueAxis& ax : ta.axis) {
+      EXPECT_TRUE(ax.active) << ta.title;
+      EXPECT_GT(ax.kp, mgh) << ta.title;
+      EXPECT_GT(ax.kd, 0.0) << ta.title;
+    }
+    held.insert(part_id(l.model, ta.part_index));
+  }
+  const std::set<int> spine(chain.begin(), chain.end() - 1);  // every body but the pelvis
+  EXPECT_EQ(held, spine);
+  EXPECT_EQ(l.model.controllers.torque.size(), spine.size());  // one per level
+}
 
 // The isolated head-neck (skeleton: head, C1-C7, fixed T1, the model's joint cards), the head rotated
 // quasi-statically by +/-0.5 rad about y (hbm_meshes/generator/flexion.py). With no other load every

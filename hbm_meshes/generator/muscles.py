@@ -9,11 +9,12 @@ readings of Borst et al. (2011, neck) and Christophy et al. (2012, lumbar spine)
 
 import numpy as np
 
+import actuators
 import parts as P
 from kfile import row
 from layout import THORACIC
 
-# name, origin, insertion, PCSA, role (flexor +1 / extensor -1 in the sagittal plane), head-inserting
+# name, origin, insertion, PCSA, role (flexor +1 / extensor -1 in the sagittal plane, 0 a lateral bender only)
 NECK = [
     ("SCM_STERNAL", ("T1", "manubrium"), ("HEAD", "mastoid"), 160, 1),
     ("SCM_CLAVICULAR", ("T1", "clavicle"), ("HEAD", "mastoid"), 120, 1),
@@ -44,15 +45,15 @@ NECK = [
 ]
 
 LUMBAR = [
-    ("ILIOCOSTALIS_1", ("PELVIS", "iliac_crest"), ("T12", "rib_angle"), 120, -1),
-    ("ILIOCOSTALIS_2", ("PELVIS", "iliac_crest"), ("T11", "rib_angle"), 120, -1),
-    ("ILIOCOSTALIS_3", ("PELVIS", "iliac_crest"), ("T10", "rib_angle"), 120, -1),
-    ("ILIOCOSTALIS_4", ("PELVIS", "iliac_crest"), ("L1", "rib_angle"), 120, -1),
-] + [(f"LONGISSIMUS_L{k}", ("PELVIS", "psis"), (f"L{k}", "transverse"), 80, -1) for k in range(1, 6)] + [
-    (f"MULTIFIDUS_L{k}", ("PELVIS", "sacrum"), (f"L{k}", "spinous"), 70, -1) for k in range(1, 6)] + [
-    ("QUADRATUS_LUMBORUM_1", ("PELVIS", "iliac_crest"), ("T12", "transverse"), 60, -1),
-    ("QUADRATUS_LUMBORUM_2", ("PELVIS", "iliac_crest"), ("L1", "transverse"), 60, -1),
-    ("QUADRATUS_LUMBORUM_3", ("PELVIS", "iliac_crest"), ("L3", "transverse"), 60, -1),
+    ("ILIOCOSTALIS_1", ("PELVIS", "iliac_crest_post"), ("T12", "rib_angle"), 240, -1),
+    ("ILIOCOSTALIS_2", ("PELVIS", "iliac_crest_post"), ("T11", "rib_angle"), 240, -1),
+    ("ILIOCOSTALIS_3", ("PELVIS", "iliac_crest_post"), ("T10", "rib_angle"), 240, -1),
+    ("ILIOCOSTALIS_4", ("PELVIS", "iliac_crest_post"), ("L1", "rib_angle"), 240, -1),
+] + [(f"LONGISSIMUS_L{k}", ("PELVIS", "psis"), (f"L{k}", "transverse"), 160, -1) for k in range(1, 6)] + [
+    (f"MULTIFIDUS_L{k}", ("PELVIS", "sacrum"), (f"L{k}", "spinous"), 140, -1) for k in range(1, 6)] + [
+    ("QUADRATUS_LUMBORUM_1", ("PELVIS", "iliac_crest"), ("T12", "transverse"), 60, 0),
+    ("QUADRATUS_LUMBORUM_2", ("PELVIS", "iliac_crest"), ("L1", "transverse"), 60, 0),
+    ("QUADRATUS_LUMBORUM_3", ("PELVIS", "iliac_crest"), ("L3", "transverse"), 60, 0),
 ] + [(f"PSOAS_L{k}", (f"L{k}", "psoas"), ("FEMUR", "lesser_trochanter"), 120, 1) for k in range(1, 6)] + [
     ("RECTUS_ABDOMINIS_1", ("PELVIS", "pubis"), ("RIB", "rib5_front"), 250, 1),
     ("RECTUS_ABDOMINIS_2", ("PELVIS", "pubis"), ("RIB", "rib7_front"), 250, 1),
@@ -66,9 +67,18 @@ LUMBAR = [
 # thoracic spine (which has no muscles of its own here), so it stays passive.
 ABDOMINAL_WALL = ("RECTUS_ABDOMINIS", "OBLIQUUS_EXTERNUS", "OBLIQUUS_INTERNUS")
 
-# offsets from a vertebra's centre (x, y for the left side, z), mm in the adult male
-VERTEBRA_POINTS = {"spinous": (-38, 3, -4), "transverse": (-6, 28, 0), "anterior": (10, 8, 0),
-                   "rib_angle": (-25, 55, 0), "psoas": (5, 22, 0)}
+# offsets from a vertebra's centre (x, y for the left side, z), mm in the adult male; the transverse
+# processes by region: anterolateral in the neck, posterolateral in the thorax, lateral in the lumbar spine
+VERTEBRA_POINTS = {"spinous": (-38, 3, -4), "anterior": (10, 8, 0), "rib_angle": (-45, 55, 0), "psoas": (5, 22, 0)}
+TRANSVERSE = {"C": (-6, 28, 0), "T": (-25, 28, 0), "L": (-20, 38, 0)}
+
+# The dorsal (erector) muscles lie on the laminae behind the vertebral bodies, not on the straight line
+# between their ends: their via points are kept at least this far behind each vertebra's centre (mm in
+# the adult male), which gives them the extension moment arms of the anatomy (at L3/L4 about 5-6 cm for
+# the erector spinae, McGill and Norman 1987; at C7/T1 3-5 cm for the capitis and cervicis extensors,
+# Vasavada et al. 1998) [M].
+DORSAL = {"neck": (("TRAPEZIUS", "SPLENIUS", "SEMISPINALIS", "MULTIFIDUS"), 40.0),
+          "lumbar": (("ILIOCOSTALIS", "LONGISSIMUS", "MULTIFIDUS"), 50.0)}
 HEAD_POINTS = {"mastoid": (-10, 45, 15), "occiput_sup": (-45, 20, 35), "occiput_inf": (-35, 12, 12),
                "occiput_lat": (-35, 35, 20), "basiocciput": (15, 8, 0)}
 
@@ -123,6 +133,7 @@ def add(body):
             xs = lay.spine_x(z)
             xf, b = torso_front(lay.z_hip + 20 * s)
             pts = {"iliac_crest": (xs + 10 * s, 110 * s, z + 20 * s), "psis": (xs - 30 * s, 40 * s, z - 20 * s),
+                   "iliac_crest_post": (xs - 40 * s, 65 * s, z + 10 * s),
                    "sacrum": (xs - 45 * s, 15 * s, z - 15 * s), "pubis": (xf - 25 * s, 20 * s, lay.z_hip + 20 * s),
                    "asis": (xf - 50 * s, 105 * s, z - 10 * s)}
             x, y, zz = pts[point]
@@ -132,12 +143,13 @@ def add(body):
             z = lay.z_c7 - 0.02 * lay.t.stature
             xf, b = torso_front(z)
             pts = {"manubrium": (xf - 15 * s, 20 * s, z), "clavicle": (xf - 30 * s, 70 * s, z + 10 * s),
-                   "scapula": (c[0] - 20 * s, 110 * s, z), "first_rib": (c[0] + 30 * s, 45 * s, z1 - 10 * s),
+                   "scapula": (c[0] - 40 * s, 110 * s, z), "first_rib": (c[0] + 30 * s, 45 * s, z1 - 10 * s),
                    "first_rib_lat": (c[0] + 10 * s, 60 * s, z1 - 10 * s)}
             x, y, zz = pts[point]
             p = np.array([x, sgn * y, zz])
         else:
-            p = c + s * flip * np.array(VERTEBRA_POINTS[point])
+            off = TRANSVERSE[owner[0]] if point == "transverse" else VERTEBRA_POINTS[point]
+            p = c + s * flip * np.array(off)
         return body.point(P.vertebra_part(owner), p)
 
     # The spine's bodies from the pelvis up. A muscle spanning several levels runs through a via point on
@@ -147,7 +159,7 @@ def add(body):
     chain = ["PELVIS"] + [f"L{k}" for k in range(5, 0, -1)] + [f"T{k}" for k in range(12, 0, -1)] + \
         [f"C{k}" for k in range(7, 0, -1)] + ["HEAD"]
 
-    def via_points(a, b, pa, pb):
+    def via_points(a, b, pa, pb, dorsal):
         if a not in chain or b not in chain:
             return []
         ia, ib = chain.index(a), chain.index(b)
@@ -157,7 +169,9 @@ def add(body):
             c = vertebra(chain[k])
             t = (c[2] - pa[2]) / (pb[2] - pa[2]) if abs(pb[2] - pa[2]) > 1e-9 else 0.5
             if 0.05 < t < 0.95:  # a vertebra beside the muscle's span, not between its ends, takes no via
-                out.append(body.point(P.vertebra_part(chain[k]), pa + t * (pb - pa)))
+                p = pa + t * (pb - pa)
+                p[0] = min(p[0], c[0] - dorsal * s)
+                out.append(body.point(P.vertebra_part(chain[k]), p))
         return out
 
     pid = P.MUSCLE0
@@ -168,7 +182,9 @@ def add(body):
                 n1, n2 = attach(o_body, o_pt, side), attach(i_body, i_pt, side)
                 if np.linalg.norm(m.coords(n1) - m.coords(n2)) < 5 * s:
                     raise ValueError(f"muscle {name}_{side}: origin and insertion coincide")
-                nodes = [n1] + via_points(o_body, i_body, m.coords(n1), m.coords(n2)) + [n2]
+                names, depth = DORSAL[region]
+                dorsal = depth if name.startswith(names) else -np.inf
+                nodes = [n1] + via_points(o_body, i_body, m.coords(n1), m.coords(n2), dorsal) + [n2]
                 body.muscles.append(MuscleLine(f"{name}_{side}", side, pid, nodes, pcsa * s * s, role, region,
                                                i_body == "HEAD"))
 
@@ -194,34 +210,42 @@ def muscle_cards(body):
 
 def controllers(body, preset):
     """*HBM_CONTROLLER_PID cards: head in space (all axes, optimal recruitment of the muscles that insert on
-    the skull), cervical (C4 against T1, sagittal) and lumbar (T12 against the pelvis, sagittal; not the
-    abdominal wall)."""
+    the skull), cervical (C4 against T1) and lumbar (T12 against the pelvis, not the abdominal wall), the
+    last two in flexion-extension and lateral bending (table rows per axis)."""
     label = {1: "attentive", 2: "inattentive"}[preset]
     # The model's own presets on PRESET 0 cards: hbm's PRESET 1/2 impose a co-contraction of 0.4/0.1 on
     # every driven muscle, whose compression buckles this model's cervical column (measured: C4 flexed
     # 38 degrees against T1 within 40 ms of a gravity run); resting tone here is a few per cent.
     delay, gain, cocon = {1: (20.0, 1.0, 0.05), 2: (60.0, 0.25, 0.02)}[preset]
-    s3 = body.s ** 3
-    g3 = s3 * gain
+    # head gains scale with the head's gravity moment (mass times size) against the adult male's 5.2 kg
+    hs = body.t.segment_mass("head_neck") * body.s / (0.0694 * 75.0) * gain
     out = [f"*KEYWORD\n*TITLE\nhbm occupant {body.t.name}: posture controllers, {label} preset\n",
            "$ Include after the model. Gains: docs/models.md; presets: docs/controllers.md.\n"]
     oc_node = next(j for j in body.joints if j["name"] == "OC-C1")["nodes"][0]
-    # 1: head in space; demand a moment (kN mm = N m): KP 10 N m/rad, KI 5 N m/(rad s), KD 0.2 N m s/rad
+    # 1: head in space; demand a moment (kN mm = N m): KP 5 N m/rad, KI 1 N m/(rad s), KD 0.3 N m s/rad
     out.append("*HBM_CONTROLLER_PID_TITLE\nhead in space\n" + row([1, P.HEAD, 0, 0, 0.0]) +
-               row([10.0 * g3, 0.005 * g3, 200.0 * g3, None, 10.0, -20.0 * s3, 20.0 * s3]) +
+               row([5.0 * hs, 0.001 * hs, 300.0 * hs, None, 10.0, -20.0 * hs, 20.0 * hs]) +
                row([delay, 10.0, 40.0, cocon, 0]) + row([1, 3.0, oc_node]))
     out.append("*HBM_CONTROLLER_MUSCLES\n" + row([1]) + "".join(row([mu.pid, mu.role]) for mu in body.muscles
                                                                 if mu.region == "neck" and mu.head))
-    # 2: cervical spine, C4 against T1, sagittal; 3: lumbar, T12 against the pelvis, sagittal (table rows)
-    for cid, title, pid, ref, region, pick in (
+    # 2: cervical spine, C4 against T1; 3: lumbar, T12 against the pelvis. Axis 2 (flexion positive) drives
+    # the flexors (role +1) or the extensors (-1); axis 1 (positive: the top tilts to the right, -y) the
+    # right-side muscles or the left-side ones.
+    for cid, title, pid, ref, region, pick, kp in (
             (2, "cervical spine (C4 against T1)", P.vertebra_part("C4"), P.vertebra_part("T1"), "neck",
-             lambda mu: not mu.head),
+             lambda mu: not mu.head, 1.5),
             (3, "lumbar spine (T12 against the pelvis)", P.vertebra_part("T12"), P.PELVIS, "lumbar",
-             lambda mu: not mu.name.startswith(ABDOMINAL_WALL))):
-        out.append(f"*HBM_CONTROLLER_PID_TITLE\n{title}\n" + row([cid, pid, ref, 2, 0.0]) +
-                   row([3.0 * gain, 0.0003 * gain, 50.0 * gain, None, 10.0, -1.0, 1.0]) +
+             lambda mu: not mu.name.startswith(ABDOMINAL_WALL), 0.5)):
+        out.append(f"*HBM_CONTROLLER_PID_TITLE\n{title}\n" + row([cid, pid, ref, 0, 0.0]) +
+                   row([kp * gain, 0.0003 * gain, 50.0 * gain, None, 10.0, -1.0, 1.0]) +
                    row([delay, 10.0, 40.0, cocon, 0]))
+        driven = [mu for mu in body.muscles if mu.region == region and pick(mu)]
         out.append("*HBM_CONTROLLER_MUSCLES\n" + row([cid]) + "".join(
-            row([mu.pid, mu.role, 1.0]) for mu in body.muscles if mu.region == region and pick(mu)))
+            (row([mu.pid, mu.role, 1.0, 2]) if mu.role else "") + row([mu.pid, 1 if mu.side == "R" else -1, 1.0, 1])
+            for mu in driven))
+    # joint torque actuators at every spinal level (actuators.py): the spine's intrinsic stiffness, with no
+    # neural delay; the inattentive preset halves them (a quarter, as its muscle gains, would leave the
+    # levels below gravity's own stiffness)
+    out.append(actuators.spine_actuators(body, {1: 1.0, 2: 0.5}[preset]))
     out.append("*END\n")
     return "".join(out)

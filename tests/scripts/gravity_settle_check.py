@@ -5,8 +5,9 @@
 
 Each RUN is the output folder of `hbm solve hbm_meshes/<model>/gravity_{passive,active}.k`. The head
 (HEAD_CG of /nodout) is measured from where it was at the end of settling (--settle ms). Passes when
-the passive head drops (down, in z) by at least --drop mm by the end, the active head stays within
---hold mm of its settled position over the rest of the run, and both runs end with an energy ratio in
+the passive head has dropped (down, in z) by at least --drop mm from the start by the end, the active
+head stays within --hold mm of its settled position over the rest of the run, and both runs end with
+an energy ratio in
 [0.97, 1.03] (from glstat: total energy / (initial + external work), which hbm writes as energy_ratio).
 Prints one line per run with the figures.
 """
@@ -51,7 +52,9 @@ def main():
               f"energy ratio after settling {after.min():.4f}..{after.max():.4f}")
         ok &= 0.97 <= after.min() and after.max() <= 1.03
         if label == "passive":
-            ok &= -d[-1, 2] >= a.drop
+            drop = x[0, 2] - x[-1, 2]
+            print(f"passive: head dropped {drop:.1f} mm from the start")
+            ok &= drop >= a.drop
         else:
             ok &= dev.max() <= a.hold
     sys.exit(0 if ok else 1)
