@@ -413,49 +413,63 @@ TEST_P(BundledModel, ActiveFilesHoldEverySpinalLevelStifferThanGravity) {
   EXPECT_EQ(l.model.controllers.torque.size(), spine.size());  // one per level
 }
 
-// The isolated head-neck (skeleton: head, C1-C7, fixed T1, the model's joint cards), the head rotated
-// quasi-statically by +/-0.5 rad about y (hbm_meshes/generator/flexion.py). With no other load every
-// level carries the same moment, so each level's angle must sit where its own moment-angle curve gives
-// that common moment: a level with a wrong curve, axis or sign would take a different share.
-TEST_P(BundledModel, IsolatedHeadNeckLevelsFollowTheirMomentAngleCurves) {
-  for (const auto& [deck, angle] : {std::pair{"headneck_flexion.k", 0.5}, std::pair{"headneck_extension.k", -0.5}}) {
-    ReadOptions strict;
-    strict.strict = true;
-    const Model m = read_deck(kMeshes + GetParam() + "/" + deck, strict);
-    Simulation sim(m);
-    while (!sim.finished()) sim.step();
-    const RigidBodies& rb = sim.rigid_bodies();
-    auto part = [&](int id) {
-      for (std::size_t i = 0; i < m.parts.size(); ++i)
-        if (m.parts[i].id == id) return static_cast<int>(i);
-      return -1;
-    };
-    const std::vector<int> chain = {31, 27, 26, 25, 24, 23, 22, 21, 1};  // T1, C7 .. C1, head
-    double sum = 0, mean = 0;
-    std::vector<double> moments;
-    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-      const int a = part(chain[k]), b = part(chain[k + 1]);
-      const Mat3& ra = rb.rotation(rb.body_of_part(a));
-      const Mat3& rbb = rb.rotation(rb.body_of_part(b));
-      const double theta = rotation_vector(matmul(transpose(ra), rbb))[1];  // relative flexion, T1's axes
-      const JointStiffness* js = nullptr;
-      for (const JointStiffness& j : m.rigid.joint_stiffnesses)
-        if ((j.part_a == a && j.part_b == b) || (j.part_a == b && j.part_b == a)) js = &j;
-      ASSERT_NE(js, nullptr) << chain[k] << "-" << chain[k + 1];
-      ASSERT_GE(js->lcid[1], 0);
-      const double moment = m.curves[static_cast<std::size_t>(js->lcid[1])](theta);  // kN mm = N m
-      std::printf("%s %s level %d-%d: %.3f deg, %.4f N m\n", GetParam(), deck, chain[k], chain[k + 1],
-                  theta * 180.0 / M_PI, moment);
-      sum += theta;
-      moments.push_back(moment);
-      mean += moment / 8.0;
-    }
-    EXPECT_NEAR(sum, angle, 1e-6);  // the levels' rotations add up to the head's prescribed rotation
-    EXPECT_GT(mean * angle, 0.0);   // flexion resisted by a flexion moment
-    // 0.5 %: the levels' residual damping moments and the joints' penalty play at the end of the hold
-    // (measured spread below 0.1 %)
-    for (double mk : moments) EXPECT_NEAR(mk, mean, 0.005 * std::abs(mean)) << deck;
+// An isolated chain of the skeleton (hbm_meshes/generator/flexion.py: the model's joint cards, no flesh
+// or muscles, light bodies so that the chain is quasi-static), its top body rotated quasi-statically by
+// `angle` about y from its fixed bottom body. With no other load every level carries the same moment, so
+// each level's angle must sit where its own moment-angle curve gives that common moment: a level with a
+// wrong curve, axis or sign would take a different share. `chain` lists the part ids bottom to top.
+void check_isolated_chain(const char* model, const char* deck, const std::vector<int>& chain, double angle) {
+  ReadOptions strict;
+  strict.strict = true;
+  const Model m = read_deck(kMeshes + model + "/" + deck, strict);
+  Simulation sim(m);
+  while (!sim.finished()) sim.step();
+  const RigidBodies& rb = sim.rigid_bodies();
+  auto part = [&](int id) {
+    for (std::size_t i = 0; i < m.parts.size(); ++i)
+      if (m.parts[i].id == id) return static_cast<int>(i);
+    return -1;
+  };
+  double sum = 0, mean = 0;
+  std::vector<double> moments;
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    const int a = part(chain[k]), b = part(chain[k + 1]);
+    const Mat3& ra = rb.rotation(rb.body_of_part(a));
+    const Mat3& rbb = rb.rotation(rb.body_of_part(b));
+    const double theta = rotation_vector(matmul(transpose(ra), rbb))[1];  // relative flexion, the lower body's axes
+    const JointStiffness* js = nullptr;
+    for (const JointStiffness& j : m.rigid.joint_stiffnesses)
+      if ((j.part_a == a && j.part_b == b) || (j.part_a == b && j.part_b == a)) js = &j;
+    ASSERT_NE(js, nullptr) << chain[k] << "-" << chain[k + 1];
+    ASSERT_GE(js->lcid[1], 0);
+    const double moment = m.curves[static_cast<std::size_t>(js->lcid[1])](theta);  // kN mm = N m
+    std::printf("%s %s level %d-%d: %.3f deg, %.4f N m\n", model, deck, chain[k], chain[k + 1], theta * 180.0 / M_PI,
+                moment);
+    sum += theta;
+    moments.push_back(moment);
+    mean += moment / static_cast<double>(chain.size() - 1);
   }
+  EXPECT_NEAR(sum, angle, 1e-6) << deck;  // the levels' rotations add up to the top body's prescribed rotation
+  EXPECT_GT(mean * angle, 0.0) << deck;   // flexion resisted by a flexion moment
+  // 0.5 %: the levels' residual damping moments and the joints' penalty play at the end of the hold
+  // (measured spread below 0.1 %)
+  for (double mk : moments) EXPECT_NEAR(mk, mean, 0.005 * std::abs(mean)) << deck;
+}
+
+// The head-neck: head, C1-C7 on a fixed T1, the head turned +/-0.5 rad.
+TEST_P(BundledModel, IsolatedHeadNeckLevelsFollowTheirMomentAngleCurves) {
+  const std::vector<int> chain = {31, 27, 26, 25, 24, 23, 22, 21, 1};  // T1, C7 .. C1, head
+  check_isolated_chain(GetParam(), "headneck_flexion.k", chain, 0.5);
+  check_isolated_chain(GetParam(), "headneck_extension.k", chain, -0.5);
+}
+
+// The thoracolumbar spine: T1-T12, L1-L5 on a fixed pelvis, T1 turned +/-0.3 rad.
+TEST_P(BundledModel, IsolatedThoracolumbarLevelsFollowTheirMomentAngleCurves) {
+  std::vector<int> chain = {11};  // pelvis, L5 .. L1, T12 .. T1
+  for (int k = 55; k >= 51; --k) chain.push_back(k);
+  for (int k = 42; k >= 31; --k) chain.push_back(k);
+  check_isolated_chain(GetParam(), "spine_flexion.k", chain, 0.3);
+  check_isolated_chain(GetParam(), "spine_extension.k", chain, -0.3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledModel, ::testing::Values("child6", "adult50m", "adult50f"));

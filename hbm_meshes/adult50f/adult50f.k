@@ -27532,7 +27532,7 @@ T1-T2 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         1        31        32         1         1         1
+         1        32        31         1         1         1
       1000      1001      1002      1005      1005      1005
 
 
@@ -27680,7 +27680,7 @@ T2-T3 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         2        32        33         2         2         2
+         2        33        32         2         2         2
       1010      1011      1012      1015      1015      1015
 
 
@@ -27828,7 +27828,7 @@ T3-T4 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         3        33        34         3         3         3
+         3        34        33         3         3         3
       1020      1021      1022      1025      1025      1025
 
 
@@ -27976,7 +27976,7 @@ T4-T5 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         4        34        35         4         4         4
+         4        35        34         4         4         4
       1030      1031      1032      1035      1035      1035
 
 
@@ -28124,7 +28124,7 @@ T5-T6 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         5        35        36         5         5         5
+         5        36        35         5         5         5
       1040      1041      1042      1045      1045      1045
 
 
@@ -28272,7 +28272,7 @@ T6-T7 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         6        36        37         6         6         6
+         6        37        36         6         6         6
       1050      1051      1052      1055      1055      1055
 
 
@@ -28420,7 +28420,7 @@ T7-T8 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         7        37        38         7         7         7
+         7        38        37         7         7         7
       1060      1061      1062      1065      1065      1065
 
 
@@ -28568,7 +28568,7 @@ T8-T9 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         8        38        39         8         8         8
+         8        39        38         8         8         8
       1070      1071      1072      1075      1075      1075
 
 
@@ -28716,7 +28716,7 @@ T9-T10 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-         9        39        40         9         9         9
+         9        40        39         9         9         9
       1080      1081      1082      1085      1085      1085
 
 
@@ -28864,7 +28864,7 @@ T10-T11 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        10        40        41        10        10        10
+        10        41        40        10        10        10
       1090      1091      1092      1095      1095      1095
 
 
@@ -29012,7 +29012,7 @@ T11-T12 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        11        41        42        11        11        11
+        11        42        41        11        11        11
       1100      1101      1102      1105      1105      1105
 
 
@@ -29160,7 +29160,7 @@ T12-L1 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        12        42        51        12        12        12
+        12        51        42        12        12        12
       1110      1111      1112      1115      1115      1115
 
 
@@ -29308,7 +29308,7 @@ L1-L2 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        13        51        52        13        13        13
+        13        52        51        13        13        13
       1120      1121      1122      1125      1125      1125
 
 
@@ -29456,7 +29456,7 @@ L2-L3 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        14        52        53        14        14        14
+        14        53        52        14        14        14
       1130      1131      1132      1135      1135      1135
 
 
@@ -29604,7 +29604,7 @@ L3-L4 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        15        53        54        15        15        15
+        15        54        53        15        15        15
       1140      1141      1142      1145      1145      1145
 
 
@@ -29752,7 +29752,7 @@ L4-L5 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        16        54        55        16        16        16
+        16        55        54        16        16        16
       1150      1151      1152      1155      1155      1155
 
 
@@ -29900,7 +29900,7 @@ L5-S1 damping moment vs rad/ms
                 -10.            -3893.44
                  10.             3893.44
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        17        55        11        17        17        17
+        17        11        55        17        17        17
       1160      1161      1162      1165      1165      1165
 
 
@@ -30048,7 +30048,7 @@ OC-C1 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        18         1        21        18        18        18
+        18        21         1        18        18        18
       1170      1171      1172      1175      1175      1175
 
 
@@ -30196,7 +30196,7 @@ C1-C2 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        19        21        22        19        19        19
+        19        22        21        19        19        19
       1180      1181      1182      1185      1185      1185
 
 
@@ -30344,7 +30344,7 @@ C2-C3 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        20        22        23        20        20        20
+        20        23        22        20        20        20
       1190      1191      1192      1195      1195      1195
 
 
@@ -30492,7 +30492,7 @@ C3-C4 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        21        23        24        21        21        21
+        21        24        23        21        21        21
       1200      1201      1202      1205      1205      1205
 
 
@@ -30640,7 +30640,7 @@ C4-C5 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        22        24        25        22        22        22
+        22        25        24        22        22        22
       1210      1211      1212      1215      1215      1215
 
 
@@ -30788,7 +30788,7 @@ C5-C6 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        23        25        26        23        23        23
+        23        26        25        23        23        23
       1220      1221      1222      1225      1225      1225
 
 
@@ -30936,7 +30936,7 @@ C6-C7 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        24        26        27        24        24        24
+        24        27        26        24        24        24
       1230      1231      1232      1235      1235      1235
 
 
@@ -31084,7 +31084,7 @@ C7-T1 damping moment vs rad/ms
                 -10.            -389.344
                  10.             389.344
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        25        27        31        25        25        25
+        25        31        27        25        25        25
       1240      1241      1242      1245      1245      1245
 
 

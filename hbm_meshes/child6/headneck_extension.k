@@ -1090,7 +1090,7 @@ OC-C1 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        18         1        21        18        18        18
+        18        21         1        18        18        18
       1170      1171      1172      1175      1175      1175
 
 
@@ -1238,7 +1238,7 @@ C1-C2 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        19        21        22        19        19        19
+        19        22        21        19        19        19
       1180      1181      1182      1185      1185      1185
 
 
@@ -1386,7 +1386,7 @@ C2-C3 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        20        22        23        20        20        20
+        20        23        22        20        20        20
       1190      1191      1192      1195      1195      1195
 
 
@@ -1534,7 +1534,7 @@ C3-C4 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        21        23        24        21        21        21
+        21        24        23        21        21        21
       1200      1201      1202      1205      1205      1205
 
 
@@ -1682,7 +1682,7 @@ C4-C5 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        22        24        25        22        22        22
+        22        25        24        22        22        22
       1210      1211      1212      1215      1215      1215
 
 
@@ -1830,7 +1830,7 @@ C5-C6 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        23        25        26        23        23        23
+        23        26        25        23        23        23
       1220      1221      1222      1225      1225      1225
 
 
@@ -1978,7 +1978,7 @@ C6-C7 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        24        26        27        24        24        24
+        24        27        26        24        24        24
       1230      1231      1232      1235      1235      1235
 
 
@@ -2126,7 +2126,7 @@ C7-T1 damping moment vs rad/ms
                 -10.        -145.6229504
                  10.         145.6229504
 *CONSTRAINED_JOINT_STIFFNESS_GENERALIZED
-        25        27        31        25        25        25
+        25        31        27        25        25        25
       1240      1241      1242      1245      1245      1245
 
 

@@ -22,6 +22,7 @@ segmented column from buckling under the muscles' compression (docs/models.md).
 import numpy as np
 
 import massbal
+import parts as P
 from kfile import row
 
 G = 9.81e-3  # mm/ms^2
@@ -51,7 +52,7 @@ def carried(points, z):
 def spine_actuators(body, gain):
     """The actuator cards; `gain` scales KP, KI, KD and TMAX (the preset)."""
     out = []
-    spine = [j for j in body.joints if j["stiffness"] in ("cervical", "thoracic", "lumbar")]
+    spine = [j for j in body.joints if j["stiffness"] in P.SPINE_LAWS]
     points = mass_points(body)
     for aid, j in enumerate(spine, start=1):
         mass, c = carried(points, j["point"][2])

@@ -6,9 +6,9 @@
 Writes DIR/<name>.k (the passive model: mesh, materials, joints, muscles, reference points, segment sets),
 DIR/<name>_active_attentive.k and DIR/<name>_active_inattentive.k (the posture controllers, to include
 after the model), DIR/gravity_passive.k and DIR/gravity_active.k (3 s of gravity on a rigid flat seat
-with a backrest), DIR/headneck_flexion.k and DIR/headneck_extension.k (the isolated head-neck
-skeleton, the head rotated 0.5 rad) and DIR/<name>_report.json (targets and what the mesh gives). DIR defaults to the
-inputs' folder. The output depends only on the inputs: the same inputs give byte-identical files.
+with a backrest), DIR/headneck_{flexion,extension}.k and DIR/spine_{flexion,extension}.k (the isolated
+head-neck and thoracolumbar skeletons, the head rotated 0.5 rad, T1 0.3 rad) and DIR/<name>_report.json
+(targets and what the mesh gives). DIR defaults to the inputs' folder. The output depends only on the inputs: the same inputs give byte-identical files.
 """
 
 import argparse
@@ -30,6 +30,7 @@ from write import write_model  # noqa: E402
 
 
 FLEXION_ANGLE = 0.5  # rad, the isolated head-neck test's head rotation (29 degrees)
+SPINE_FLEXION_ANGLE = 0.3  # rad, the isolated thoracolumbar spine's T1 rotation (17 degrees over 17 levels)
 
 
 def build(targets):
@@ -86,9 +87,10 @@ def main():
         with open(os.path.join(out, f"gravity_{label}.k"), "w") as f:
             f.write(seat.gravity_deck(body, f"{targets.name}.k", ctl, 3000.0,
                                       f"{targets.name}: {label}, gravity on a rigid flat seat with backrest, reclined {seat.RECLINE:g} deg, 3 s"))
-    for label, sign in (("flexion", 1.0), ("extension", -1.0)):
-        with open(os.path.join(out, f"headneck_{label}.k"), "w") as f:
-            f.write(flexion.flexion_deck(body, sign * FLEXION_ANGLE))
+    for chain, angle in (("headneck", FLEXION_ANGLE), ("spine", SPINE_FLEXION_ANGLE)):
+        for label, sign in (("flexion", 1.0), ("extension", -1.0)):
+            with open(os.path.join(out, f"{chain}_{label}.k"), "w") as f:
+                f.write(flexion.flexion_deck(body, sign * angle, chain))
     counts = {k: sum(len(p.elements) for p in body.mesh.parts.values() if p.kind == k) for k in ("solid", "shell", "beam")}
     summary = {"name": targets.name, "nodes": len(body.mesh.x), "elements": counts, "segments": report,
                "centre_corrections_mm": body.centre_shifts, "muscles": len(body.muscles)}

@@ -6,6 +6,7 @@ CERVICAL0, THORACIC0, LUMBAR0 = 20, 30, 50  # C1 = 21 .. C7 = 27, T1 = 31 .. T12
 LEFT, RIGHT = 100, 200  # limb parts: side base + the offsets below
 LIMB = {"upper_arm": 1, "forearm": 3, "hand": 5, "thigh": 7, "shank": 9, "foot": 11}  # flesh; bone = +1
 MUSCLE0 = 1000  # muscle parts 1001 ...
+SPINE_LAWS = ("cervical", "thoracic", "lumbar")  # the joint laws of the spine (write.JOINT_LAWS)
 
 # materials
 M_FLESH, M_THORAX, M_ABDOMEN, M_RIB, M_CARTILAGE, M_STERNUM, M_INTERCOSTAL, M_RIGID, M_MUSCLE = range(1, 10)

@@ -100,7 +100,11 @@ def joint_cards(body, joints, damping=None):
         c = (law["c"] * s3 if damping is None else damping) * 1000.0  # N m s/rad -> kN mm per rad/ms
         out.append(curve(lc + 5, [(-10.0, -10.0 * c), (10.0, 10.0 * c)], f"{jt['name']} damping moment vs rad/ms"))
         damp = [lc + 5 if i else 0 for i in ids]
-        out.append("*CONSTRAINED_JOINT_STIFFNESS_GENERALIZED\n" + row([jid, jt["a"], jt["b"], cid, cid, jid]) +
+        # the angles are those of body B relative to body A: a spinal joint's A is the body below, so that
+        # flexion (the upper body turning forward, +y) is a positive angle and meets the flexion branch of
+        # its curve (a = upper, b = lower in body.joints; the limbs' laws are symmetric)
+        pa, pb = (jt["b"], jt["a"]) if jt["stiffness"] in P.SPINE_LAWS else (jt["a"], jt["b"])
+        out.append("*CONSTRAINED_JOINT_STIFFNESS_GENERALIZED\n" + row([jid, pa, pb, cid, cid, jid]) +
                    row(ids + damp) + row([]) + row([]))
     return "".join(out)
 
