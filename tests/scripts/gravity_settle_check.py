@@ -8,11 +8,13 @@ Each RUN is the output folder of `hbm solve hbm_meshes/<model>/gravity_{passive,
 the passive head has dropped (down, in z) by at least --drop mm from the start by the end, the active
 head stays within --hold mm of its settled position over the rest of the run, and both runs end with
 an energy ratio in
-[0.97, 1.03] (from glstat: total energy / (initial + external work), which hbm writes as energy_ratio).
-Prints one line per run with the figures.
+[0.97, 1.03] (from glstat: total energy / (initial + external work), which hbm writes as energy_ratio)
+after normal termination (hbm ends a run with a negative volume as an error termination). Prints the
+figures of each run.
 """
 
 import argparse
+import json
 import sys
 
 import h5py
@@ -42,6 +44,12 @@ def main():
     a = ap.parse_args()
     ok = True
     for label, run in (("passive", a.passive), ("active", a.active)):
+        with open(f"{run}/summary.json") as f:
+            summary = json.load(f)
+        # hbm stops with an error termination on a negative volume (or any other failure)
+        print(f"{label}: termination {summary['termination']}, {summary['cycles']} cycles, "
+              f"{summary['wall_seconds']:.0f} s wall on {summary['threads']} thread(s)")
+        ok &= summary["termination"] == "normal"
         t, x, gt, ratio = head_track(run)
         i0 = int(np.searchsorted(t, a.settle))
         d = x[i0:] - x[i0]
