@@ -12,6 +12,7 @@ enum ExitCode { kOk = 0, kUsage = 1, kBadInput = 2, kRunError = 3 };
 struct SolveArgs {
   std::string deck, out = "hbm_out";
   int threads = 0;
+  double end_time = 0.0;  ///< > 0: replaces *CONTROL_TERMINATION ENDTIM (a shortened run of a deck)
   bool strict = false, quiet = false;
 };
 int solve(const SolveArgs& args);

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   s->add_option("deck", solve.deck, "keyword deck (.k/.key/.dyn)")->required()->check(CLI::ExistingFile);
   s->add_option("--out,-o", solve.out, "output folder (states.h5, states.xdmf, history.h5, summary.json)");
   s->add_option("--threads,-t", solve.threads, "OpenMP threads (default: all)")->check(CLI::NonNegativeNumber);
+  s->add_option("--end-time", solve.end_time, "end time replacing *CONTROL_TERMINATION ENDTIM (deck units)")
+      ->check(CLI::PositiveNumber);
   s->add_flag("--strict", solve.strict, "unknown keywords are errors");
   s->add_flag("--quiet,-q", solve.quiet, "no progress line");
 

@@ -12,6 +12,7 @@ namespace hbm::cli {
 int solve(const SolveArgs& args) {
   auto model = load_deck(args.deck, args.strict);
   if (!model) return kBadInput;
+  if (args.end_time > 0.0) model->control.end_time = args.end_time;
   RunOptions opt;
   opt.out_dir = args.out;
   opt.threads = args.threads;

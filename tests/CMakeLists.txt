@@ -67,3 +67,33 @@ if(EXISTS /usr/bin/python3)
             ${CMAKE_CURRENT_SOURCE_DIR}/scripts/gravity_settle_check.py)
   set_tests_properties(models_gravity_child PROPERTIES LABELS "validation;long" TIMEOUT 7200)
 endif()
+
+# Issue 11's load cases (examples/loadcases/): the decks are the generator's output (regenerated and
+# compared byte for byte); every deck passes `hbm check` with no initial penetration; the first 50 ms of
+# each deck run in the default tests (tests/scripts/loadcase_short_check.py), the whole runs and their
+# table are the long-labelled loadcases_child (examples/loadcases/run_cases.sh, hours on two cores).
+if(EXISTS /usr/bin/python3)
+  set(_lc ${CMAKE_SOURCE_DIR}/examples/loadcases)
+  add_test(NAME loadcases_regenerate
+    COMMAND bash -c "set -e; rm -rf \"$1\"; /usr/bin/python3 \"$0/generator/make_loadcases.py\" -o \"$1\" > /dev/null; for f in \"$0\"/*.k \"$0\"/cases.json; do cmp \"$f\" \"$1/$(basename \"$f\")\"; done; for f in \"$1\"/*; do [ -e \"$0/$(basename \"$f\")\" ]; done"
+            ${_lc} ${CMAKE_BINARY_DIR}/test_loadcases_regenerate)
+  set_tests_properties(loadcases_regenerate PROPERTIES LABELS "unit;loadcases" TIMEOUT 300)
+  file(GLOB _lc_decks RELATIVE ${_lc} ${_lc}/*.k)
+  list(FILTER _lc_decks EXCLUDE REGEX "_env\\.k$")
+  foreach(deck ${_lc_decks})
+    string(REGEX REPLACE "\\.k$" "" case ${deck})
+    add_test(NAME loadcase_check_${case}
+      COMMAND bash -c "out=$(\"$0\" check \"$1\" 2>&1) || { echo \"$out\"; exit 1; }; if echo \"$out\" | grep -q 'initial penetration'; then echo \"$out\" | grep 'initial penetration'; exit 1; fi"
+              $<TARGET_FILE:hbm> ${_lc}/${deck})
+    set_tests_properties(loadcase_check_${case} PROPERTIES LABELS "unit;loadcases" TIMEOUT 120)
+    add_test(NAME loadcase_short_${case}
+      COMMAND bash -c "set -e; rm -rf \"$1\"; \"$0\" solve \"$2\" --out \"$1\" --end-time 50 -q -t 1; /usr/bin/python3 \"$3\" \"$1\" --end 50"
+              $<TARGET_FILE:hbm> ${CMAKE_BINARY_DIR}/test_loadcases_short/${case} ${_lc}/${deck}
+              ${CMAKE_CURRENT_SOURCE_DIR}/scripts/loadcase_short_check.py)
+    set_tests_properties(loadcase_short_${case} PROPERTIES LABELS "validation;loadcases" TIMEOUT 900)
+  endforeach()
+  add_test(NAME loadcases_child
+    COMMAND bash -c "HBM=\"$0\" \"$1/run_cases.sh\" child_ --out \"$2\""
+            $<TARGET_FILE:hbm> ${_lc} ${CMAKE_BINARY_DIR}/loadcases)
+  set_tests_properties(loadcases_child PROPERTIES LABELS "validation;long" TIMEOUT 36000)
+endif()

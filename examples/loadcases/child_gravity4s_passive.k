@@ -1,0 +1,32 @@
+*KEYWORD
+*TITLE
+child_gravity4s_passive: child6 passive on the booster, gravity4s
+*INCLUDE
+../../hbm_meshes/child6/child6.k
+*INCLUDE
+child6_booster_env.k
+*LOAD_BODY_X
+      9001        1.
+*DEFINE_CURVE_TITLE
+body load X (mm/ms^2): gravity and the pulse
+      9001         0        1.        1.
+                  0.      0.001703488623
+                300.      0.001703488623
+               5000.      0.001703488623
+*LOAD_BODY_Z
+      9002        1.
+*DEFINE_CURVE_TITLE
+body load Z (mm/ms^2): gravity and the pulse
+      9002         0        1.        1.
+                  0.      0.009660964057
+                300.      0.009660964057
+               5000.      0.009660964057
+*CONTROL_TERMINATION
+     4000.
+*DATABASE_GLSTAT
+        1.
+*DATABASE_NODOUT
+        1.
+*DATABASE_BINARY_D3PLOT
+       20.
+*END

@@ -1,0 +1,48 @@
+*KEYWORD
+*TITLE
+child_steer08_active: child6 active on the booster, steer08
+*INCLUDE
+../../hbm_meshes/child6/child6.k
+*INCLUDE
+../../hbm_meshes/child6/child6_active_attentive.k
+*INCLUDE
+child6_booster_env.k
+*LOAD_BODY_X
+      9001        1.
+*DEFINE_CURVE_TITLE
+body load X (mm/ms^2): gravity and the pulse
+      9001         0        1.        1.
+                  0.      0.001703488623
+                300.      0.001703488623
+         833.3333333      0.001703488623
+         1333.333333      0.001703488623
+         2333.333333      0.001703488623
+*LOAD_BODY_Y
+      9002        1.
+*DEFINE_CURVE_TITLE
+body load Y (mm/ms^2): gravity and the pulse
+      9002         0        1.        1.
+                  0.                  0.
+                300.                  0.
+         833.3333333           -0.007848
+         1333.333333           -0.007848
+         2333.333333           -0.007848
+*LOAD_BODY_Z
+      9003        1.
+*DEFINE_CURVE_TITLE
+body load Z (mm/ms^2): gravity and the pulse
+      9003         0        1.        1.
+                  0.      0.009660964057
+                300.      0.009660964057
+         833.3333333      0.009660964057
+         1333.333333      0.009660964057
+         2333.333333      0.009660964057
+*CONTROL_TERMINATION
+1333.33333
+*DATABASE_GLSTAT
+        1.
+*DATABASE_NODOUT
+        1.
+*DATABASE_BINARY_D3PLOT
+       20.
+*END

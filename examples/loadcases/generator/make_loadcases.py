@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Writes issue 11's environments and load-case decks into examples/loadcases/.
+
+    /usr/bin/python3 examples/loadcases/generator/make_loadcases.py [-o DIR]
+
+Each deck includes a bundled model (hbm_meshes/), its controllers (active decks) and an environment
+include written here, and carries its pulse as curves of body acceleration. Gravity acts from t = 0;
+every pulse starts at T_SETTLE (the end of the 300 ms gravity settling, which is also the end of the
+controllers' hold phase TSTAT: they hold the settled posture). The vehicle is the reference frame:
+the seat is fixed and the pulse is the inertial load of the vehicle's acceleration, so every
+displacement is relative to the seat. The output depends only on the inputs (byte-identical files)."""
+
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import env  # noqa: E402  (puts the occupant generator on the path)
+import anthropometry  # noqa: E402
+import occupant  # noqa: E402
+from booster import CUSHION_ANGLE, booster_env  # noqa: E402
+from kfile import curve, row  # noqa: E402
+
+T_SETTLE = 300.0  # ms
+g = 1.0  # pulses in g
+
+
+def ramp_hold(peak, rate, hold):
+    """0 -> peak at `rate` (g/s), then `hold` ms: points (ms after onset, g)."""
+    t1 = 1000.0 * peak / rate
+    return [(0.0, 0.0), (t1, peak), (t1 + hold, peak)]
+
+
+# Child pulses (issue 11). Reading of the issue: the steering pulses rise to 0.3 g in about 0.2 s
+# (1.5 g/s) and on to their peak at that rate; P1 (slow start) reaches 0.3 g only after 1.9 s and then
+# rises at 1.5 g/s to its 0.8 g peak; P2 (fast start) reaches 0.3 g in 0.2 s like the plain pulses but
+# then creeps to its 0.6 g peak over 1.7 s. So at equal peaks P1 has the slower onset than the 0.8 g
+# pulse and P2 than the 0.6 g pulse. Every pulse holds its peak 500 ms. Braking: 1 g reached in 0.2 s.
+CHILD_PULSES = {
+    "brake1g": ("x", ramp_hold(1.0, 5.0, 600.0)),
+    "steer08": ("y", ramp_hold(0.8, 1.5, 500.0)),
+    "steer06": ("y", ramp_hold(0.6, 1.5, 500.0)),
+    "P1": ("y", [(0.0, 0.0), (1900.0, 0.3), (1900.0 + 1000.0 * 0.5 / 1.5, 0.8), (1900.0 + 1000.0 * 0.5 / 1.5 + 500.0, 0.8)]),
+    "P2": ("y", [(0.0, 0.0), (200.0, 0.3), (1900.0, 0.6), (2400.0, 0.6)]),
+}
+
+
+def body_load_curves(axis, pulse, angle, lcid0, end):
+    """*LOAD_BODY_X/Y/Z with curves: gravity (from t = 0) and the inertial load of the pulse (from
+    T_SETTLE) in the occupant's axes, turned from the vehicle's by `angle` about y. *LOAD_BODY_i with
+    value c accelerates towards -i; the apparent acceleration is -g up + a_inertial."""
+    a = np.radians(angle)
+    up = np.array([np.sin(a), 0.0, np.cos(a)])
+    fwd = np.array([np.cos(a), 0.0, -np.sin(a)])
+    lat = np.array([0.0, 1.0, 0.0])  # inertial push towards +y: the child's inboard side, away from the shoulder belt
+    d = {"x": fwd, "y": lat, None: np.zeros(3)}[axis]
+    times = [0.0] + [T_SETTLE + t for t, _ in pulse] + [end + 1000.0]
+    vals = [0.0] + [v for _, v in pulse] + [pulse[-1][1]]
+    out, lc = [], lcid0
+    for k, name in enumerate("XYZ"):
+        pts = [(t, env.G * (up[k] - v * d[k])) for t, v in zip(times, vals)]
+        if all(abs(p[1]) < 1e-15 for p in pts):
+            continue
+        out.append(f"*LOAD_BODY_{name}\n" + row([lc, 1.0]) + curve(lc, pts, f"body load {name} (mm/ms^2): gravity and the pulse"))
+        lc += 1
+    return "".join(out)
+
+
+def case_deck(title, model, controllers, env_file, axis, pulse, end, d3plot=20.0):
+    d = [f"*KEYWORD\n*TITLE\n{title}\n", f"*INCLUDE\n../../hbm_meshes/{model}/{model}.k\n"]
+    if controllers:
+        d.append(f"*INCLUDE\n../../hbm_meshes/{model}/{controllers}\n")
+    d.append(f"*INCLUDE\n{env_file}\n")
+    d.append(body_load_curves(axis, pulse, CUSHION_ANGLE, 9001, end))
+    d.append("*CONTROL_TERMINATION\n" + row([float(end)]))
+    d.append("*DATABASE_GLSTAT\n" + row([1.0]) + "*DATABASE_NODOUT\n" + row([1.0]))
+    d.append("*DATABASE_BINARY_D3PLOT\n" + row([d3plot]) + "*END\n")
+    return "".join(d)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("-o", "--out", default=os.path.abspath(os.path.join(HERE, "..")))
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    targets = anthropometry.load(os.path.join(env.ROOT, "hbm_meshes", "child6", "inputs.json"))
+    body, _ = occupant.build(targets)
+    text, info = booster_env(body)
+    files = {"child6_booster_env.k": text}
+    cases = {}
+    for label, ctl in (("passive", None), ("active", "child6_active_attentive.k")):
+        for name, end in (("gravity", T_SETTLE), ("gravity4s", 4000.0)):
+            cases[f"child_{name}_{label}"] = (None, [(0.0, 0.0)], end)
+        for name, (axis, pulse) in CHILD_PULSES.items():
+            cases[f"child_{name}_{label}"] = (axis, pulse, T_SETTLE + pulse[-1][0])
+        for key, (axis, pulse, end) in list(cases.items()):
+            if key.endswith(label):
+                files[f"{key}.k"] = case_deck(f"{key}: child6 {label} on the booster, {key.split('_')[1]}", "child6", ctl,
+                                              "child6_booster_env.k", axis, pulse, end)
+    manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": T_SETTLE}
+                for k, v in ((f"{c}.k", cases[c]) for c in sorted(cases))}
+    manifest = {"cases": manifest, "environments": {"child6_booster_env.k": info}}
+    files["cases.json"] = json.dumps(manifest, indent=1, sort_keys=True) + "\n"
+    for name, t in files.items():
+        with open(os.path.join(a.out, name), "w") as f:
+            f.write(t)
+    print(json.dumps(info, indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""Figures of issue 11's load cases from their runs: the table in docs/load-cases.md.
+
+    /usr/bin/python3 examples/loadcases/generator/report.py RUNS [--cases examples/loadcases/cases.json]
+                     [--markdown FILE]
+
+RUNS holds one folder per case (hbm solve --out RUNS/<case>), as examples/loadcases/run_cases.sh writes
+them. Displacements are relative to the seat (the vehicle is the reference frame: the seat is fixed) in
+vehicle axes (forward, lateral towards the child's inboard side +y, up), measured from the settled
+position at the pulse onset (gravity cases: from t = 0). Peaks are the largest magnitudes over the run
+after that time, with their times. Shoulder-belt slip-off: the belt's centre line point nearest the
+outboard shoulder joint centre (SHOULDER_R) lies farther from T1, along the T1-to-shoulder line, than the
+shoulder joint centre itself (the belt has slid off the shoulder onto the arm). Prints the table
+(markdown) and writes it to FILE when given."""
+
+import argparse
+import json
+import os
+import sys
+
+import h5py
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ANGLE = 10.0  # degrees: the occupant's axes are turned from the vehicle's by the cushion angle (booster.py)
+
+
+def vehicle(d):
+    a = np.radians(ANGLE)
+    fwd, up = np.array([np.cos(a), 0.0, -np.sin(a)]), np.array([np.sin(a), 0.0, np.cos(a)])
+    return np.stack([d @ fwd, d[..., 1], d @ up], axis=-1)
+
+
+def load(run):
+    with h5py.File(os.path.join(run, "history.h5"), "r") as f:
+        n = f["nodout"]
+        ids = n["ids"][:]
+        names = [x.decode() if isinstance(x, bytes) else str(x) for x in n.attrs["names"]]
+        t, x = n["time"][:], n["coordinates"][:]
+        g = f["glstat"]
+        ratio = g["energy_ratio"][:]
+    with open(os.path.join(run, "summary.json")) as f:
+        summary = json.load(f)
+    by_name = {s.split()[0]: k for k, s in enumerate(names) if s}
+    by_id = {int(i): k for k, i in enumerate(ids)}
+    return t, x, by_name, by_id, ratio, summary
+
+
+def peak(t, d, i0):
+    """Largest |component| of d (T, 3) after index i0 per component: (value, time)."""
+    out = []
+    for c in range(3):
+        k = i0 + int(np.argmax(np.abs(d[i0:, c])))
+        out.append((float(d[k, c]), float(t[k])))
+    return out
+
+
+def slip_off(t, x, by_name, by_id, centre, i0):
+    if not centre or any(c not in by_id for c in centre):
+        return None
+    s, t1 = x[:, by_name["SHOULDER_R"]], x[:, by_name["T1"]]
+    belt = x[:, [by_id[c] for c in centre]]
+    for k in range(i0, len(t)):
+        u = s[k] - t1[k]
+        L = np.linalg.norm(u)
+        u /= L
+        j = int(np.argmin(np.linalg.norm(belt[k] - s[k], axis=1)))
+        if (belt[k, j] - t1[k]) @ u > L:
+            return float(t[k])
+    return False
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs")
+    ap.add_argument("--cases", default=os.path.join(HERE, "..", "cases.json"))
+    ap.add_argument("--markdown")
+    a = ap.parse_args()
+    with open(a.cases) as f:
+        manifest = json.load(f)
+    env = manifest["environments"]["child6_booster_env.k"]
+    rows = ["| case | end (ms) | nasion fwd / lat / up (mm @ ms) | forehead fwd / lat / up | upper sternum fwd / lat / up "
+            "| booster lat | shoulder belt slip-off | energy ratio | wall (s), cycles |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    found = 0
+    for case, c in sorted(manifest["cases"].items()):
+        run = os.path.join(a.runs, case)
+        if not os.path.exists(os.path.join(run, "summary.json")):
+            continue
+        found += 1
+        t, x, by_name, by_id, ratio, summary = load(run)
+        onset = c["settle_ms"] if c["pulse_axis"] else 0.0
+        i0 = min(int(np.searchsorted(t, onset)), len(t) - 1)
+        cells = []
+        for name in ("NASION", "FOREHEAD", "STERNUM_UPPER"):
+            d = vehicle(x[:, by_name[name]] - x[i0, by_name[name]])
+            cells.append(" / ".join(f"{v:+.0f} @ {tt:.0f}" for v, tt in peak(t, d, i0)))
+        b = env["booster_node"]
+        if b in by_id:
+            db = vehicle(x[:, by_id[b]] - x[i0, by_id[b]])
+            v, tt = peak(t, db, i0)[1]
+            cells.append(f"{v:+.0f} @ {tt:.0f}")
+        else:
+            cells.append("-")
+        so = slip_off(t, x, by_name, by_id, env["shoulder_centre_nodes"], i0)
+        cells.append("-" if so is None else (f"yes, {so:.0f} ms" if so is not False else "no"))
+        term = summary["termination"]
+        cells.append(f"{ratio.min():.4f}..{ratio.max():.4f}" + ("" if term == "normal" else f" ({term})"))
+        cells.append(f"{summary['wall_seconds']:.0f}, {summary['cycles']}")
+        rows.append(f"| {case} | {t[-1]:.0f} | " + " | ".join(cells) + " |")
+    text = "\n".join(rows) + "\n"
+    print(text)
+    if a.markdown:
+        with open(a.markdown, "w") as f:
+            f.write(text)
+    sys.exit(0 if found else 1)
+
+
+if __name__ == "__main__":
+    main()
