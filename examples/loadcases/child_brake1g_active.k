@@ -7,6 +7,9 @@ child_brake1g_active: child6 active on the booster, brake1g
 ../../hbm_meshes/child6/child6_active_attentive.k
 *INCLUDE
 child6_booster_env.k
+$ the hands held to the booster (about 100 N); delete this include to free them
+*INCLUDE
+child6_booster_hands.k
 *LOAD_BODY_X
       9001        1.
 *DEFINE_CURVE_TITLE

@@ -128,7 +128,66 @@ def booster_env(body):
     history = "*DATABASE_HISTORY_NODE\n" + "".join(row(history_ids[k:k + 8]) for k in range(0, len(history_ids), 8))
     text = (f"*KEYWORD\n*TITLE\n{body.t.name} on a booster cushion, rear seat, three-point belt\n"
             + env.text() + belt_text + "".join(c) + history + "*END\n")
+    hands = hands_text(body, env, booster)
     info = {"seat": seat, "booster": booster, "belt_2d": belt.pids2, "belt_1d": belt.pid1, "x_junction": float(x_j),
             "booster_node": booster_ref, "lap_centre_nodes": belt.centre_lines["lap"],
             "shoulder_centre_nodes": belt.centre_lines["shoulder"], "retractor": belt.retractor[0]}
-    return text, info
+    return text, hands, info
+
+
+GRIP_T = 0.2  # mm, the grips' shell thickness (their contact band)
+HAND_FORCE = 0.1  # kN: each hand's restraint lets go at about 100 N [issue 11]
+
+
+def hands_text(body, env, booster):
+    """The hands held to the booster: under each hand a rigid grip plate (merged with the booster) and a
+    tiebreak contact (OPTION 2, brittle) of the hand's nodes to it. hbm's *CONSTRAINED_SPOTWELD refuses a
+    node of a rigid body, so the point restraint is this tie: it fails node by node when
+    (sigma_n / NFLS)^2 + (sigma_s / SFLS)^2 >= 1, sigma the tie force over the node's tributary area; with
+    NFLS = SFLS = 100 N over the tied nodes' area, the hand lets go when its total tie force reaches about
+    100 N (exactly so when the load spreads evenly over the tied nodes). Its own include file: leave it
+    out and the hands are free."""
+    out = [f"*KEYWORD\n*TITLE\n{body.t.name}: hands held to the booster (tiebreak, about 100 N)\n"]
+    x = np.array(body.mesh.x)
+    # The grip is a thin rigid shell 0.5 mm under the hand: outside its contact band (half thickness
+    # 0.1 mm, so no initial penetration) and inside the tie tolerance, which is then 5 % of the grip
+    # faces' diagonal (about 1 mm; docs/theory/contact.md "Tied contact").
+    h = 0.5
+    for side in ("L", "R"):
+        hand = body.segments[f"hand_{side}"]
+        # the hand's underside: its skin faces whose outward normal points down
+        faces, normals = [], {}
+        for f in body.skin:
+            if all(n in hand for n in f):
+                a, b_, c_, d = (x[n - 1] for n in f)
+                nf = np.cross(c_ - a, d - b_)
+                nf /= np.linalg.norm(nf)
+                if nf[2] < -0.3:
+                    faces.append(f)
+                    for n in f:
+                        normals.setdefault(n, []).append(nf)
+        # the grip: a copy of that underside moved down by h along the nodes' mean normals
+        pid = env.ids.take("part")
+        mid, sid = env.ids.take("mat"), env.ids.take("sec")
+        plate = Env(env.ids)
+        copy = {}
+        for n, ns in sorted(normals.items()):
+            m = np.mean(ns, axis=0)
+            copy[n] = plate.node(x[n - 1] + h * m / np.linalg.norm(m))
+        for f in faces:
+            plate.shells.append((env.ids.take("shell"), pid, tuple(copy[n] for n in f)))
+        # the tied nodes' tributary area: a quarter of each adjacent face's area per node (hbm's reading of
+        # the nodal area in the tiebreak criterion, docs/theory/contact.md)
+        area = sum(0.5 * np.linalg.norm(np.cross(x[f[2] - 1] - x[f[0] - 1], x[f[3] - 1] - x[f[1] - 1])) for f in faces)
+        stress = HAND_FORCE / area
+        out.append(plate.text())
+        out.append(f"*PART\nHAND GRIP {side} (rigid, with the booster)\n" + row([pid, sid, mid]))
+        out.append("*SECTION_SHELL\n" + row([sid, 2, 1.0, 2]) + row([GRIP_T] * 4))
+        out.append("*MAT_RIGID\n" + row([mid, 1.0e-6, 10.0, 0.3]) + row([0.0]))
+        out.append("*CONSTRAINED_RIGID_BODIES\n" + row([booster, pid, 0]))
+        sset = env.ids.take("set")
+        out.append(f"*SET_SEGMENT_TITLE\nhand {side}: skin faces on its grip\n" + row([sset]) + "".join(row(list(f)) for f in faces))
+        out.append("*CONTACT_AUTOMATIC_SURFACE_TO_SURFACE_TIEBREAK_ID\n" + row([env.ids.take("dev")]) +
+                   row([sset, pid, 0, 3]) + row([0.3, 0.3]) + row([]) + row([2, stress, stress]))
+    out.append("*END\n")
+    return "".join(out)

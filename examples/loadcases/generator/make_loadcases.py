@@ -71,11 +71,13 @@ def body_load_curves(axis, pulse, angle, lcid0, end):
     return "".join(out)
 
 
-def case_deck(title, model, controllers, env_file, axis, pulse, end, d3plot=20.0):
+def case_deck(title, model, controllers, env_file, axis, pulse, end, d3plot=20.0, hands_file=None):
     d = [f"*KEYWORD\n*TITLE\n{title}\n", f"*INCLUDE\n../../hbm_meshes/{model}/{model}.k\n"]
     if controllers:
         d.append(f"*INCLUDE\n../../hbm_meshes/{model}/{controllers}\n")
     d.append(f"*INCLUDE\n{env_file}\n")
+    if hands_file:
+        d.append(f"$ the hands held to the booster (about 100 N); delete this include to free them\n*INCLUDE\n{hands_file}\n")
     d.append(body_load_curves(axis, pulse, CUSHION_ANGLE, 9001, end))
     d.append("*CONTROL_TERMINATION\n" + row([float(end)]))
     d.append("*DATABASE_GLSTAT\n" + row([1.0]) + "*DATABASE_NODOUT\n" + row([1.0]))
@@ -90,8 +92,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     targets = anthropometry.load(os.path.join(env.ROOT, "hbm_meshes", "child6", "inputs.json"))
     body, _ = occupant.build(targets)
-    text, info = booster_env(body)
-    files = {"child6_booster_env.k": text}
+    text, hands, info = booster_env(body)
+    files = {"child6_booster_env.k": text, "child6_booster_hands.k": hands}
     cases = {}
     for label, ctl in (("passive", None), ("active", "child6_active_attentive.k")):
         for name, end in (("gravity", T_SETTLE), ("gravity4s", 4000.0)):
@@ -101,7 +103,7 @@ def main():
         for key, (axis, pulse, end) in list(cases.items()):
             if key.endswith(label):
                 files[f"{key}.k"] = case_deck(f"{key}: child6 {label} on the booster, {key.split('_')[1]}", "child6", ctl,
-                                              "child6_booster_env.k", axis, pulse, end)
+                                              "child6_booster_env.k", axis, pulse, end, hands_file="child6_booster_hands.k")
     manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": T_SETTLE}
                 for k, v in ((f"{c}.k", cases[c]) for c in sorted(cases))}
     manifest = {"cases": manifest, "environments": {"child6_booster_env.k": info}}
