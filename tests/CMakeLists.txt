@@ -68,30 +68,42 @@ if(EXISTS /usr/bin/python3)
   set_tests_properties(models_gravity_child PROPERTIES LABELS "validation;long" TIMEOUT 7200)
 endif()
 
-# Issue 11's load cases (examples/loadcases/): the decks are the generator's output (regenerated and
-# compared byte for byte); every deck passes `hbm check` with no initial penetration; the first 50 ms of
-# each deck run in the default tests (tests/scripts/loadcase_short_check.py), the whole runs and their
-# table are the long-labelled loadcases_child (examples/loadcases/run_cases.sh, hours on two cores).
+# Issue 11's load cases (examples/loadcases/, cases.json): the decks are the generator's output
+# (regenerated and compared byte for byte); every deck passes `hbm check` with no initial penetration;
+# the first 50 ms run in the default tests once per group of decks that are the same deck over that
+# time (cases.json "short_run"; loadcases_short_groups checks that claim bitwise over 3 ms); the whole
+# runs and their table are the long-labelled loadcases_child (examples/loadcases/run_cases.sh, hours).
 if(EXISTS /usr/bin/python3)
   set(_lc ${CMAKE_SOURCE_DIR}/examples/loadcases)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_lc}/cases.json)
   add_test(NAME loadcases_regenerate
     COMMAND bash -c "set -e; rm -rf \"$1\"; /usr/bin/python3 \"$0/generator/make_loadcases.py\" -o \"$1\" > /dev/null; for f in \"$0\"/*.k \"$0\"/cases.json; do cmp \"$f\" \"$1/$(basename \"$f\")\"; done; for f in \"$1\"/*; do [ -e \"$0/$(basename \"$f\")\" ]; done"
             ${_lc} ${CMAKE_BINARY_DIR}/test_loadcases_regenerate)
   set_tests_properties(loadcases_regenerate PROPERTIES LABELS "unit;loadcases" TIMEOUT 300)
-  file(GLOB _lc_decks RELATIVE ${_lc} ${_lc}/*.k)
-  list(FILTER _lc_decks EXCLUDE REGEX "_env\\.k$")
-  foreach(deck ${_lc_decks})
-    string(REGEX REPLACE "\\.k$" "" case ${deck})
+  file(READ ${_lc}/cases.json _lc_json)
+  string(JSON _lc_cases GET "${_lc_json}" cases)
+  string(JSON _lc_n LENGTH "${_lc_cases}")
+  math(EXPR _lc_last "${_lc_n} - 1")
+  foreach(i RANGE ${_lc_last})
+    string(JSON case MEMBER "${_lc_cases}" ${i})
+    string(JSON deck GET "${_lc_cases}" ${case} deck)
+    string(JSON short GET "${_lc_cases}" ${case} short_run)
     add_test(NAME loadcase_check_${case}
       COMMAND bash -c "out=$(\"$0\" check \"$1\" 2>&1) || { echo \"$out\"; exit 1; }; if echo \"$out\" | grep -q 'initial penetration'; then echo \"$out\" | grep 'initial penetration'; exit 1; fi"
               $<TARGET_FILE:hbm> ${_lc}/${deck})
     set_tests_properties(loadcase_check_${case} PROPERTIES LABELS "unit;loadcases" TIMEOUT 120)
-    add_test(NAME loadcase_short_${case}
-      COMMAND bash -c "set -e; rm -rf \"$1\"; \"$0\" solve \"$2\" --out \"$1\" --end-time 50 -q -t 1; /usr/bin/python3 \"$3\" \"$1\" --end 50"
-              $<TARGET_FILE:hbm> ${CMAKE_BINARY_DIR}/test_loadcases_short/${case} ${_lc}/${deck}
-              ${CMAKE_CURRENT_SOURCE_DIR}/scripts/loadcase_short_check.py)
-    set_tests_properties(loadcase_short_${case} PROPERTIES LABELS "validation;loadcases" TIMEOUT 900)
+    if(short STREQUAL case)
+      add_test(NAME loadcase_short_${case}
+        COMMAND bash -c "set -e; rm -rf \"$1\"; \"$0\" solve \"$2\" --out \"$1\" --end-time 50 -q -t 1; /usr/bin/python3 \"$3\" \"$1\" --end 50"
+                $<TARGET_FILE:hbm> ${CMAKE_BINARY_DIR}/test_loadcases_short/${case} ${_lc}/${deck}
+                ${CMAKE_CURRENT_SOURCE_DIR}/scripts/loadcase_short_check.py)
+      set_tests_properties(loadcase_short_${case} PROPERTIES LABELS "validation;loadcases" TIMEOUT 900)
+    endif()
   endforeach()
+  add_test(NAME loadcases_short_groups
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/loadcase_groups_check.py $<TARGET_FILE:hbm>
+            ${_lc}/cases.json ${CMAKE_BINARY_DIR}/test_loadcases_groups)
+  set_tests_properties(loadcases_short_groups PROPERTIES LABELS "validation;loadcases" TIMEOUT 600)
   add_test(NAME loadcases_child
     COMMAND bash -c "HBM=\"$0\" \"$1/run_cases.sh\" child_ --out \"$2\""
             $<TARGET_FILE:hbm> ${_lc} ${CMAKE_BINARY_DIR}/loadcases)

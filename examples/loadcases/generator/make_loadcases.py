@@ -27,6 +27,7 @@ from booster import CUSHION_ANGLE, booster_env  # noqa: E402
 from kfile import curve, row  # noqa: E402
 
 T_SETTLE = 300.0  # ms
+SHORT_MS = 50.0  # ms, the default tests' shortened runs
 g = 1.0  # pulses in g
 
 
@@ -106,6 +107,15 @@ def main():
                                               "child6_booster_env.k", axis, pulse, end, hands_file="child6_booster_hands.k")
     manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": T_SETTLE}
                 for k, v in ((f"{c}.k", cases[c]) for c in sorted(cases))}
+    # Decks that are the same deck over their first SHORT_MS (the same includes, and gravity alone: every
+    # pulse starts after it) share one shortened run in the default tests: the gravity deck of the group
+    # (test loadcases_short_groups runs two members of each group a few ms and compares them bitwise).
+    groups = {}
+    for name in sorted(manifest, key=lambda n: (manifest[n]["pulse_axis"] is not None, n)):
+        head = "".join(line for line in files[manifest[name]["deck"]].splitlines(True)
+                       if line.startswith(("*INCLUDE", "../", "child6_", "adult5")))
+        key = head + str(manifest[name]["pulse_axis"] is None or SHORT_MS < T_SETTLE)
+        manifest[name]["short_run"] = groups.setdefault(key, name)
     manifest = {"cases": manifest, "environments": {"child6_booster_env.k": info}}
     files["cases.json"] = json.dumps(manifest, indent=1, sort_keys=True) + "\n"
     for name, t in files.items():
