@@ -43,14 +43,23 @@ class Belt:
         self.rows1.append((eid, n1, n2))
         return eid
 
-    def _leg(self, p_end, n_end=None):
-        """1D elements from the last point to p_end (at least 2); returns (first, last) element ids."""
+    def _leg(self, p_end, n_end=None, last_len=None):
+        """1D elements from the last point to p_end (at least 2); with `last_len`, the last element is that
+        long (a retractor's spool element, long enough for the pull-in); returns (first, last) element ids."""
         n0, p0 = self.last
         p_end = np.asarray(p_end, float)
-        k = max(2, int(np.ceil(np.linalg.norm(p_end - p0) / LEG_H)))
+        L = np.linalg.norm(p_end - p0)
+        if last_len is None:
+            k = max(2, int(np.ceil(L / LEG_H)))
+            fractions = [i / k for i in range(1, k + 1)]
+        else:
+            k = max(1, int(np.ceil((L - last_len) / LEG_H)))
+            f0 = (L - last_len) / L
+            fractions = [f0 * i / k for i in range(1, k + 1)] + [1.0]
+            k += 1
         prev, first = n0, None
-        for i in range(1, k + 1):
-            nid = n_end if (i == k and n_end is not None) else self.env.node(p0 + i / k * (p_end - p0))
+        for i, f in enumerate(fractions, start=1):
+            nid = n_end if (i == k and n_end is not None) else self.env.node(p0 + f * (p_end - p0))
             e = self._element1(prev, nid)
             first = first or e
             prev = nid
@@ -109,16 +118,23 @@ class Belt:
         self.centre_lines[name] = [r[STRAP_NW // 2] for r in grid]
         return c
 
-    def end(self, p, retractor_curve=None):
-        """The end anchor (fixed) at p; with `retractor_curve` (pull-out mm, force kN) a locking retractor."""
+    def end(self, p, retractor_curve=None, spool_len=None, pretensioner=None):
+        """The end anchor (fixed) at p; with `retractor_curve` (pull-out mm, force kN) a locking retractor
+        (no sensor: locked from t = 0), its element `spool_len` long if given. `pretensioner`: (SBPRTY,
+        curve points (ms after firing, value), firing time ms, LMTFRC kN) acting on that retractor,
+        fired by a time sensor (*ELEMENT_SEATBELT_SENSOR type 3)."""
         nid = self.env.node(p)
-        first, e_last = self._leg(p, nid)
+        first, e_last = self._leg(p, nid, spool_len)
         self._close_ring(first)
         self.fixed.append(nid)
-        self.retractor = None
+        self.retractor = self.pretensioner = None
         if retractor_curve:
             lc = self.env.curve(retractor_curve, f"{self.title}: retractor pay-out (mm) vs force (kN)")
             self.retractor = (self.env.ids.take("dev"), nid, e_last, lc)
+        if pretensioner:
+            kind, points, t_fire, lmtfrc = pretensioner
+            lc = self.env.curve(points, f"{self.title}: pretensioner (type {kind}) vs time after firing (ms)")
+            self.pretensioner = (self.env.ids.take("dev"), kind, self.env.ids.take("dev"), float(t_fire), lc, float(lmtfrc))
         return nid
 
     def text(self):
@@ -131,6 +147,10 @@ class Belt:
         if self.retractor:
             rid, nid, e, lc = self.retractor
             out.append("*ELEMENT_SEATBELT_RETRACTOR\n" + row([rid, nid, e]) + row([0.0, 0.0, lc, 0, 0.0]))
+        if self.pretensioner:
+            pid, kind, sid, t_fire, lc, lmtfrc = self.pretensioner
+            out.append("*ELEMENT_SEATBELT_SENSOR\n" + row([sid, 3, 0]) + row([t_fire]))
+            out.append("*ELEMENT_SEATBELT_PRETENSIONER\n" + row([pid, kind, sid]) + row([self.retractor[0], 0.0, lc, lmtfrc]))
         for group in self.cnrb:
             sid = env.ids.take("set")
             out.append(f"*SET_NODE_LIST_TITLE\n{self.title}: 2D strap end and its 1D node\n" + row([sid]) +
