@@ -9,11 +9,13 @@ import numpy as np
 from kfile import node_rows, row
 
 RADIUS = 330.0  # mm, flat radius of each disc: a 60 l class driver bag of ~660 mm flat diameter [M]
-SCALE = 0.45  # the folded mesh: RADIUS * SCALE = 149 mm fits inside the wheel rim (190 mm less the tube)
+SCALE = 0.7  # the folded mesh: RADIUS * SCALE = 231 mm, in front of the rim (0.45, inside the rim, had a
+# slack back-disc element collapse 3.8 ms after firing)
 M_SQUARE, N_RINGS = 12, 8  # O-grid: a 12 x 12 quad square in the middle, 8 rings out to the rim (48 rim nodes)
 SQUARE = 0.35  # half-side of the middle square / RADIUS
-GAP = 6.0  # mm between the two discs (folded), closing to 0 at the rim
-STANDOFF = 8.0  # mm from the hub mid-surface to the back disc: the hub's contact half-thickness (5 mm) + gap
+GAP = 10.0  # mm between the two discs (folded), closing to 0 at the rim
+STANDOFF = 28.0  # mm from the hub mid-surface to the back disc: clear of the rim tube (15 mm + its 5 mm
+# contact half-thickness) and of the hub; the held nodes stand for the module housing
 HELD_R = 60.0  # mm (flat): the back disc's nodes within this radius are held (the module's retainer ring [M])
 # Fabric: nylon 6.6 coated, 0.35 mm, E 0.4 GPa, shear 15 MPa, 0.22 kg/m^2 [M: typical airbag fabric
 # figures]; the folded mesh has SCALE^2 of the flat area, so the density is raised by 1/SCALE^2 to keep

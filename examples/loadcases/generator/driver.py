@@ -8,7 +8,7 @@
 * a three-point belt fitted over the skin: the outboard (-y) lap anchor, the lap strap over the pelvis,
   a slipring at the inboard buckle, the shoulder strap across the chest to a slipring at the D-ring above
   and behind the outboard shoulder, the retractor on the pillar below it, locked from t = 0 with a
-  4 kN load limiter, and a pretensioner (SBPRTY 5: 90 mm pull-in in 10 ms, stopped at 4 kN) fired at
+  4 kN load limiter, and a pretensioner (SBPRTY 4: 2 kN for 10 ms, capped at 4 kN) fired at
   `t_fire`;
 * a driver airbag on the hub (airbag.py) fired at `t_fire`;
 * contact friction 0.3 everywhere.
@@ -37,11 +37,13 @@ WHEEL_DIST = 300.0  # mm from the sternum's skin to the wheel centre along vehic
 KNEE_GAP = 70.0  # mm from the knees' skin to the bolster [issue brief: 60-80 mm]
 BOLSTER_TILT = 30.0  # degrees from vertical, top forward [M]
 # Retractor: locked from t = 0, a stiff spool (2 mm to 4 kN) and a 4 kN torsion-bar plateau [M: a typical
-# driver load limiter]; pretensioner: pull-in 90 mm in 10 ms [M], stopped (and then limited) at 4 kN.
+# driver load limiter]; pretensioner SBPRTY 4: the spool pulls at 2 kN (reached in 3 ms) for 10 ms [M: a
+# retractor pretensioner's belt force], capped by LMTFRC = the 4 kN limit, then locks (SBPRTY 5 with
+# LMTFRC 4 kN pulled to 4 kN within 4 ms of firing on the seated occupant).
 PAYOUT = [(0.0, 0.0), (2.0, 4.0), (1000.0, 4.0)]  # mm, kN
 LIMIT = 4.0  # kN
-PULL_IN = [(0.0, 0.0), (2.0, 15.0), (6.0, 70.0), (10.0, 90.0)]  # ms after firing, mm
-SPOOL_LEN = 150.0  # mm: the retractor's element, longer than the pull-in (it shrinks by it)
+PRE_FORCE = [(0.0, 0.0), (3.0, 2.0), (10.0, 2.0)]  # ms after firing, kN
+SPOOL_LEN = 150.0  # mm: the retractor's element, longer than the pull-in (~30-100 mm; it shrinks by it)
 
 
 def vehicle_axes():
@@ -184,7 +186,7 @@ def add_belt(env, body, skin, t_fire):
     top = a + 0.78 * (d_ring - a)
     belt.strap(a, top, np.array([1.0, 0.0, 0.6]), "shoulder")
     belt.ring(d_ring, FRICTION_RING, None, "D-ring")
-    pre = (5, PULL_IN, t_fire, LIMIT) if t_fire is not None else None
+    pre = (4, PRE_FORCE, t_fire, LIMIT) if t_fire is not None else None
     belt.end(retractor, PAYOUT, SPOOL_LEN, pre)
     return belt, {"lap_anchor": lap_anchor, "buckle": buckle, "d_ring": d_ring, "retractor": retractor}
 
