@@ -24,6 +24,7 @@ import env  # noqa: E402  (puts the occupant generator on the path)
 import anthropometry  # noqa: E402
 import occupant  # noqa: E402
 from booster import CUSHION_ANGLE, booster_env  # noqa: E402
+import driver  # noqa: E402
 from kfile import curve, row  # noqa: E402
 
 T_SETTLE = 300.0  # ms
@@ -51,6 +52,40 @@ CHILD_PULSES = {
 }
 
 
+MS2 = 1.0 / 9.81  # g per m/s^2
+JERK = 40.0 * MS2  # g/s: the braking pulses' onset, 40 m/s^3 [M: volunteer braking tests reach their
+# level in 0.1-0.25 s]
+
+
+def brake_steps(levels):
+    """A braking pulse of constant levels: [(start ms, level m/s^2), ...], each level reached from the one
+    before at JERK; points (ms after onset, g), the last level held to ADULT_RUN."""
+    pts, g_prev = [(0.0, 0.0)], 0.0
+    for t0, level in levels:
+        g_to = level * MS2
+        if t0 > pts[-1][0]:
+            pts.append((t0, g_prev))
+        pts.append((t0 + 1000.0 * abs(g_to - g_prev) / JERK, g_to))
+        g_prev = g_to
+    pts.append((ADULT_RUN, g_prev))
+    return pts
+
+
+ADULT_RUN = 1500.0  # ms after onset: the forward excursions of braking volunteers peak within ~1 s
+# Adult driver braking from 50 km/h (issue 11): constant 3, 6 and 9.5 m/s^2; BAS+ (brake assist: the
+# driver's 3 m/s^2 for 0.4 s, then full braking at 10 m/s^2); AUT (autonomous: 4 m/s^2 partial braking
+# for 0.6 s, then full 10 m/s^2). The timings of BAS+ and AUT are hbm's reading [M]. From 50 km/h the car
+# stops after 1.4 s at 9.5 m/s^2 (later at lower levels); the runs end 1.5 s after onset with the
+# deceleration held (the stop is not modelled).
+ADULT_PULSES = {
+    "brake3": brake_steps([(0.0, 3.0)]),
+    "brake6": brake_steps([(0.0, 6.0)]),
+    "brake95": brake_steps([(0.0, 9.5)]),
+    "BAS": brake_steps([(0.0, 3.0), (400.0, 10.0)]),
+    "AUT": brake_steps([(0.0, 4.0), (600.0, 10.0)]),
+}
+
+
 def body_load_curves(axis, pulse, angle, lcid0, end):
     """*LOAD_BODY_X/Y/Z with curves: gravity (from t = 0) and the inertial load of the pulse (from
     T_SETTLE) in the occupant's axes, turned from the vehicle's by `angle` about y. *LOAD_BODY_i with
@@ -72,14 +107,15 @@ def body_load_curves(axis, pulse, angle, lcid0, end):
     return "".join(out)
 
 
-def case_deck(title, model, controllers, env_file, axis, pulse, end, d3plot=20.0, hands_file=None):
+def case_deck(title, model, controllers, env_file, axis, pulse, end, d3plot=20.0, hands_file=None,
+              angle=CUSHION_ANGLE):
     d = [f"*KEYWORD\n*TITLE\n{title}\n", f"*INCLUDE\n../../hbm_meshes/{model}/{model}.k\n"]
     if controllers:
         d.append(f"*INCLUDE\n../../hbm_meshes/{model}/{controllers}\n")
     d.append(f"*INCLUDE\n{env_file}\n")
     if hands_file:
         d.append(f"$ the hands held to the booster (about 100 N); delete this include to free them\n*INCLUDE\n{hands_file}\n")
-    d.append(body_load_curves(axis, pulse, CUSHION_ANGLE, 9001, end))
+    d.append(body_load_curves(axis, pulse, angle, 9001, end))
     d.append("*CONTROL_TERMINATION\n" + row([float(end)]))
     d.append("*DATABASE_GLSTAT\n" + row([1.0]) + "*DATABASE_NODOUT\n" + row([1.0]))
     d.append("*DATABASE_BINARY_D3PLOT\n" + row([d3plot]) + "*END\n")
@@ -105,7 +141,24 @@ def main():
             if key.endswith(label):
                 files[f"{key}.k"] = case_deck(f"{key}: child6 {label} on the booster, {key.split('_')[1]}", "child6", ctl,
                                               "child6_booster_env.k", axis, pulse, end, hands_file="child6_booster_hands.k")
-    manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": T_SETTLE}
+    envs = {"child6_booster_env.k": info}
+    angle = {c: CUSHION_ANGLE for c in cases}
+    # the adult driver: braking matrix, attentive and inattentive (active models)
+    targets = anthropometry.load(os.path.join(env.ROOT, "hbm_meshes", "adult50m", "inputs.json"))
+    body, _ = occupant.build(targets)
+    text, dinfo = driver.driver_env(body, t_fire=None)
+    files["adult50m_driver_env.k"] = text
+    envs["adult50m_driver_env.k"] = dinfo
+    for preset in ("attentive", "inattentive"):
+        for name, pulse in ADULT_PULSES.items():
+            key = f"adult_{name}_{preset}"
+            cases[key] = ("x", pulse, T_SETTLE + pulse[-1][0])
+            angle[key] = driver.RECLINE
+            files[f"{key}.k"] = case_deck(f"{key}: adult50m driver, {preset}, {name}", "adult50m",
+                                          f"adult50m_active_{preset}.k", "adult50m_driver_env.k", "x", pulse,
+                                          cases[key][2], angle=driver.RECLINE)
+    manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": T_SETTLE,
+                         "angle_deg": angle[k[:-2]], "environment": "child6_booster_env.k" if k.startswith("child") else "adult50m_driver_env.k"}
                 for k, v in ((f"{c}.k", cases[c]) for c in sorted(cases))}
     # Decks that are the same deck over their first SHORT_MS (the same includes, and gravity alone: every
     # pulse starts after it) share one shortened run in the default tests: the gravity deck of the group
@@ -116,7 +169,7 @@ def main():
                        if line.startswith(("*INCLUDE", "../", "child6_", "adult5")))
         key = head + str(manifest[name]["pulse_axis"] is None or SHORT_MS < T_SETTLE)
         manifest[name]["short_run"] = groups.setdefault(key, name)
-    manifest = {"cases": manifest, "environments": {"child6_booster_env.k": info}}
+    manifest = {"cases": manifest, "environments": envs}
     files["cases.json"] = json.dumps(manifest, indent=1, sort_keys=True) + "\n"
     for name, t in files.items():
         with open(os.path.join(a.out, name), "w") as f:

@@ -22,11 +22,10 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ANGLE = 10.0  # degrees: the occupant's axes are turned from the vehicle's by the cushion angle (booster.py)
-
-
-def vehicle(d):
-    a = np.radians(ANGLE)
+def vehicle(d, angle):
+    """d in vehicle axes (forward, lateral, up): the occupant's axes are turned from the vehicle's by
+    `angle` about y (the cushion angle, cases.json angle_deg)."""
+    a = np.radians(angle)
     fwd, up = np.array([np.cos(a), 0.0, -np.sin(a)]), np.array([np.sin(a), 0.0, np.cos(a)])
     return np.stack([d @ fwd, d[..., 1], d @ up], axis=-1)
 
@@ -78,36 +77,46 @@ def main():
     a = ap.parse_args()
     with open(a.cases) as f:
         manifest = json.load(f)
-    env = manifest["environments"]["child6_booster_env.k"]
-    rows = ["| case | end (ms) | nasion fwd / lat / up (mm @ ms) | forehead fwd / lat / up | upper sternum fwd / lat / up "
-            "| booster lat | shoulder belt slip-off | energy ratio | wall (s), cycles |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    child = ["| case | end (ms) | nasion fwd / lat / up (mm @ ms) | forehead fwd / lat / up | upper sternum fwd / lat / up "
+             "| booster lat | shoulder belt slip-off | energy ratio | wall (s), cycles |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    adult = ["| case | end (ms) | head CG fwd (mm @ ms) | head CG down | T1 fwd | pelvis (H-point) fwd | energy ratio "
+             "| wall (s), cycles |", "|---|---|---|---|---|---|---|---|"]
     found = 0
     for case, c in sorted(manifest["cases"].items()):
         run = os.path.join(a.runs, case)
         if not os.path.exists(os.path.join(run, "summary.json")):
             continue
         found += 1
+        env = manifest["environments"][c["environment"]]
         t, x, by_name, by_id, ratio, summary = load(run)
         onset = c["settle_ms"] if c["pulse_axis"] else 0.0
         i0 = min(int(np.searchsorted(t, onset)), len(t) - 1)
-        cells = []
-        for name in ("NASION", "FOREHEAD", "STERNUM_UPPER"):
-            d = vehicle(x[:, by_name[name]] - x[i0, by_name[name]])
-            cells.append(" / ".join(f"{v:+.0f} @ {tt:.0f}" for v, tt in peak(t, d, i0)))
-        b = env["booster_node"]
-        if b in by_id:
-            db = vehicle(x[:, by_id[b]] - x[i0, by_id[b]])
-            v, tt = peak(t, db, i0)[1]
-            cells.append(f"{v:+.0f} @ {tt:.0f}")
-        else:
-            cells.append("-")
-        so = slip_off(t, x, by_name, by_id, env["shoulder_centre_nodes"], i0)
-        cells.append("-" if so is None else (f"yes, {so:.0f} ms" if so is not False else "no"))
+        disp = lambda k: vehicle(x[:, k] - x[i0, k], c["angle_deg"])
         term = summary["termination"]
-        cells.append(f"{ratio.min():.4f}..{ratio.max():.4f}" + ("" if term == "normal" else f" ({term})"))
-        cells.append(f"{summary['wall_seconds']:.0f}, {summary['cycles']}")
-        rows.append(f"| {case} | {t[-1]:.0f} | " + " | ".join(cells) + " |")
+        tail = [f"{ratio.min():.4f}..{ratio.max():.4f}" + ("" if term == "normal" else f" ({term})"),
+                f"{summary['wall_seconds']:.0f}, {summary['cycles']}"]
+        if case.startswith("child"):
+            cells = []
+            for name in ("NASION", "FOREHEAD", "STERNUM_UPPER"):
+                cells.append(" / ".join(f"{v:+.0f} @ {tt:.0f}" for v, tt in peak(t, disp(by_name[name]), i0)))
+            b = env["booster_node"]
+            if b in by_id:
+                v, tt = peak(t, disp(by_id[b]), i0)[1]
+                cells.append(f"{v:+.0f} @ {tt:.0f}")
+            else:
+                cells.append("-")
+            so = slip_off(t, x, by_name, by_id, env["shoulder_centre_nodes"], i0)
+            cells.append("-" if so is None else (f"yes, {so:.0f} ms" if so is not False else "no"))
+            child.append(f"| {case} | {t[-1]:.0f} | " + " | ".join(cells + tail) + " |")
+        else:
+            head = peak(t, disp(by_name["HEAD_CG"]), i0)
+            cells = [f"{head[0][0]:+.0f} @ {head[0][1]:.0f}", f"{-head[2][0]:+.0f} @ {head[2][1]:.0f}"]
+            for name in ("T1", "H_POINT"):
+                v, tt = peak(t, disp(by_name[name]), i0)[0]
+                cells.append(f"{v:+.0f} @ {tt:.0f}")
+            adult.append(f"| {case} | {t[-1]:.0f} | " + " | ".join(cells + tail) + " |")
+    rows = (child if len(child) > 2 else []) + ([""] if len(child) > 2 and len(adult) > 2 else []) + (adult if len(adult) > 2 else [])
     text = "\n".join(rows) + "\n"
     print(text)
     if a.markdown:
