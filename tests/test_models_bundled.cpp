@@ -366,9 +366,10 @@ TEST_P(BundledModel, DrivenMusclesPullAsTheirRowsSayAndHoldThirtyDegreesOfFlexio
 }
 
 // The active files put a joint torque actuator (*HBM_CONTROLLER_TORQUE) at every spinal joint, OC/C1
-// to L5/S1: on the body above, reacting on the one below, about all three axes. Each must be stiffer
-// than gravity's destabilising stiffness m g h of what it carries (everything above the joint's height,
-// at distance h from the joint), or the column above it would fall over from its settled posture.
+// to L5/S1, and at each hip: on the body above, reacting on the one below, about all three axes. Each
+// must be stiffer than gravity's destabilising stiffness m g h of what it carries (everything above the
+// joint's height, at distance h from the joint; a hip half of it), or the column above it would fall
+// over from its settled posture.
 TEST_P(BundledModel, ActiveFilesHoldEverySpinalLevelStifferThanGravity) {
   const Loaded& l = load(GetParam());
   const std::vector<double>& mass = l.sim->nodal_mass();
@@ -380,7 +381,9 @@ TEST_P(BundledModel, ActiveFilesHoldEverySpinalLevelStifferThanGravity) {
   for (int k = 51; k <= 55; ++k) chain.push_back(k);
   chain.push_back(11);
   std::set<int> held;  // part ids of the bodies the actuators turn
+  std::set<int> hips;  // femur part ids the pelvis is held on
   for (const TorqueActuator& ta : l.model.controllers.torque) {
+    const bool hip = part_id(l.model, ta.part_index) == 11;  // the pelvis, held on a femur (108, 208)
     const JointStiffness* js = nullptr;
     for (const JointStiffness& j : l.model.rigid.joint_stiffnesses)
       if ((j.part_a == ta.part_index && j.part_b == ta.prox_part_index) ||
@@ -389,9 +392,13 @@ TEST_P(BundledModel, ActiveFilesHoldEverySpinalLevelStifferThanGravity) {
     ASSERT_NE(js, nullptr) << ta.title << ": not at a joint";
     ASSERT_GE(js->joint_index, 0) << ta.title;
     const Vec3 centre = l.x(l.model.rigid.joints[static_cast<std::size_t>(js->joint_index)].nodes[0]);
-    const auto k = std::find(chain.begin(), chain.end(), part_id(l.model, ta.part_index));
-    ASSERT_TRUE(k != chain.end() && k + 1 != chain.end()) << ta.title;
-    EXPECT_EQ(part_id(l.model, ta.prox_part_index), *(k + 1)) << ta.title << ": reacts on the body below";
+    if (hip) {
+      hips.insert(part_id(l.model, ta.prox_part_index));
+    } else {
+      const auto k = std::find(chain.begin(), chain.end(), part_id(l.model, ta.part_index));
+      ASSERT_TRUE(k != chain.end() && k + 1 != chain.end()) << ta.title;
+      EXPECT_EQ(part_id(l.model, ta.prox_part_index), *(k + 1)) << ta.title << ": reacts on the body below";
+    }
     MassMoment above;
     for (std::size_t n = 0; n < mass.size(); ++n)
       if (l.x(static_cast<int>(n))[2] > centre[2]) above.add(mass[n], l.x(static_cast<int>(n)));
@@ -400,17 +407,18 @@ TEST_P(BundledModel, ActiveFilesHoldEverySpinalLevelStifferThanGravity) {
         above.add(rb.body(b).mass, rb.body(b).centre0);
     const Vec3 c = above.centre();
     const double h = std::sqrt(std::pow(c[0] - centre[0], 2) + std::pow(c[1] - centre[1], 2) + std::pow(c[2] - centre[2], 2));
-    const double mgh = above.m * 9.81e-3 * h;  // kN mm per rad = N m per rad
+    const double mgh = (hip ? 0.5 : 1.0) * above.m * 9.81e-3 * h;  // kN mm per rad = N m per rad; two hips share
     for (const TorqueAxis& ax : ta.axis) {
       EXPECT_TRUE(ax.active) << ta.title;
       EXPECT_GT(ax.kp, mgh) << ta.title;
       EXPECT_GT(ax.kd, 0.0) << ta.title;
     }
-    held.insert(part_id(l.model, ta.part_index));
+    if (!hip) held.insert(part_id(l.model, ta.part_index));
   }
   const std::set<int> spine(chain.begin(), chain.end() - 1);  // every body but the pelvis
   EXPECT_EQ(held, spine);
-  EXPECT_EQ(l.model.controllers.torque.size(), spine.size());  // one per level
+  EXPECT_EQ(hips, (std::set<int>{108, 208}));
+  EXPECT_EQ(l.model.controllers.torque.size(), spine.size() + 2);  // one per level and one per hip
 }
 
 // An isolated chain of the skeleton (hbm_meshes/generator/flexion.py: the model's joint cards, no flesh

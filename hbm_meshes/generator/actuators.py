@@ -17,6 +17,11 @@ mode is fast (hundreds of rad/s) and 20 ms of delay made it unstable (measured).
 reaction goes to the body below, only the lowest actuator (L5 on the pelvis) holds the whole trunk
 against a rigid rotation; the others hold each level against its neighbours, which is what keeps the
 segmented column from buckling under the muscles' compression (docs/models.md).
+
+Two more hold each hip (the pelvis on the femur, reacting on the femur), with the gains of the body above
+the hip joints shared by the two sides: the hips' passive stiffness is small near neutral (docs/models.md
+joint laws), and without them the seated pelvis rolled back and the legs swung sideways on the seat over
+seconds (the 3 s gravity run: the head drifted 19 mm from its settled position).
 """
 
 import numpy as np
@@ -52,16 +57,18 @@ def carried(points, z):
 def spine_actuators(body, gain):
     """The actuator cards; `gain` scales KP, KI, KD and TMAX (the preset)."""
     out = []
-    spine = [j for j in body.joints if j["stiffness"] in P.SPINE_LAWS]
+    held = [j for j in body.joints if j["stiffness"] in P.SPINE_LAWS] + [j for j in body.joints if j["stiffness"] == "hip"]
     points = mass_points(body)
-    for aid, j in enumerate(spine, start=1):
+    for aid, j in enumerate(held, start=1):
         mass, c = carried(points, j["point"][2])
         h = float(np.linalg.norm(c - j["point"]))
-        mgh = mass * G * h  # kN mm per rad = N m per rad
+        share = 0.5 if j["stiffness"] == "hip" else 1.0  # the two hips share the body above them
+        mgh = share * mass * G * h  # kN mm per rad = N m per rad
         kp = 6.0 * mgh
-        kd = 2.0 * 1.0 * np.sqrt(kp * mass * h * h)  # kN mm = kg mm^2/ms^2, so this is kN mm ms
+        kd = 2.0 * 1.0 * np.sqrt(kp * share * mass * h * h)  # kN mm = kg mm^2/ms^2, so this is kN mm ms
         ki = kp / 500.0
         axis = row([1, kp * gain, ki * gain, kd * gain, 5.0, mgh * gain])
-        out.append(f"*HBM_CONTROLLER_TORQUE_TITLE\n{j['name']}: {mass:.2f} kg above, centre {h:.0f} mm away\n" +
+        what = f"{mass:.2f} kg above" + (", half on each hip" if share < 1.0 else "")
+        out.append(f"*HBM_CONTROLLER_TORQUE_TITLE\n{j['name']}: {what}, centre {h:.0f} mm away\n" +
                    row([aid, j["a"], j["b"], TSTAT, TAVG]) + axis * 3)
     return "".join(out)
