@@ -2,10 +2,11 @@
 """Writes a test deck of the driver environment (driver.py) with gravity into a folder and runs
 `hbm check` on it (and, with --solve T, a short solve), for the verification of the environment.
 
-    /usr/bin/python3 examples/loadcases/generator/try_driver.py [--model adult50m] [--t-fire 5] [--solve 40] [-o DIR]
+    /usr/bin/python3 examples/loadcases/generator/try_driver.py [--model adult50m] [--t-fire 5] [--solve 40] [--set SCALE=0.9] [-o DIR]
 """
 
 import argparse
+import ast
 import json
 import os
 import subprocess
@@ -17,6 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import env  # noqa: E402  (puts the occupant generator on the path)
+import airbag  # noqa: E402
 import anthropometry  # noqa: E402
 import occupant  # noqa: E402
 from driver import RECLINE, driver_env  # noqa: E402
@@ -32,7 +34,12 @@ def main():
     ap.add_argument("--t-fire", type=float, default=5.0, help="ms; negative: no firing (braking)")
     ap.add_argument("--solve", type=float, default=0.0, help="end time (ms) of a solve after the check")
     ap.add_argument("-o", "--out", default=None)
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="override an airbag.py constant (a Python literal), e.g. --set SCALE=0.9")
     a = ap.parse_args()
+    for kv in a.set:
+        name, value = kv.split("=", 1)
+        setattr(airbag, name, ast.literal_eval(value))
     out = a.out or tempfile.mkdtemp(prefix="driver_")
     os.makedirs(out, exist_ok=True)
     body, _ = occupant.build(anthropometry.load(os.path.join(env.ROOT, "hbm_meshes", a.model, "inputs.json")))
