@@ -10,7 +10,7 @@ element ends where it started, so its stored energy must be 0; what is left is t
 Hand value (small strain, D = 1/(1 - nu^2)): legs 2 + 3 + 4 store D E (0.07^2 + 0.03^2 - 0.1^2) / 2
 = -0.0021 D E per unit volume with nu = 0.3 (sigma_b eliminated while sigma_a carries nu eps_b), i.e.
 -0.032 J for the 35 mm^3 element; 0 with nu = 0.
-Measured (hbm of main, 2025 driver branch): PRBA 0.3 ends at -0.0374 J, PRBA 0 at -0.0068 J, the same
+Measured (/work/main/build/hbm when this was written): PRBA 0.3 ends at -0.0374 J, PRBA 0 at -0.0068 J, the same
 with and without the reference geometry. PRBA 0.3: the Poisson term is eliminated with sigma_b, so the
 law has no potential. PRBA 0: sigma_a is a true stress at constant thickness, so the fibre force grows
 with the crossing stretch (loaded at lambda_b 0.9, unloaded at 1.0: ~10 % of the 0.061 J comes back
