@@ -9,7 +9,7 @@ import numpy as np
 
 from kfile import node_rows, row
 
-RADIUS = 330.0  # mm, flat radius of each disc: a 60 l class driver bag of ~660 mm flat diameter [M]
+RADIUS = 310.0  # mm, flat radius of each disc: a 50-60 l class driver bag of ~620 mm flat diameter [M]; 330 and 320 mm touched the hands or forearms at t = 0
 SCALE = 1.0  # the mesh at SCALE of the flat size. A shrunk mesh (0.45, 0.7, 0.85; PRBA 0) is slack in both
 # fibres, has no stiffness against an element's collapse and a back-disc element collapses to zero area
 # during the unfolding (0.7: 6.4 ms after firing, bag alone, try_bag.py; 0.85: 17.8 ms). At 1.0 the bag's

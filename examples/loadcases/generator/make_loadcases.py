@@ -86,7 +86,33 @@ ADULT_PULSES = {
 }
 
 
-def body_load_curves(axis, pulse, angle, lcid0, end):
+AEB_SETTLE = 500.0  # ms of gravity before the AEB braking (issue 11)
+AEB_DV = 15.0 / 3.6  # m/s: 1 g braking from 50 to 35 km/h
+CRASH_T0 = (650.0, 830.0, 970.0)  # ms: the crash initiation times (issue 11)
+CRASH_DV, CRASH_T = 35.0 / 3.6, 100.0  # m/s and ms: a half-sine 35 km/h frontal pulse of 100 ms [M]
+FIRE_DELAY = 20.0  # ms after t0: pretensioner and airbag (issue 11)
+CRASH_AFTER = 150.0  # ms of crash run after t0
+
+
+def aeb_crash_pulse(t0):
+    """1 g braking from AEB_SETTLE (onset 1 g/ms) until 15 km/h are gone, then, from t0, the crash pulse
+    alone (the recorded crash pulse of a braking car includes its braking): points (ms after AEB_SETTLE, g)."""
+    t_brake = 1000.0 * AEB_DV / 9.81  # ms at 1 g
+    rel = t0 - AEB_SETTLE
+    pts = [(0.0, 0.0), (1.0, 1.0)]
+    if rel > t_brake + 1.0:
+        pts += [(t_brake + 1.0, 1.0), (t_brake + 2.0, 0.0), (rel, 0.0)]
+    else:
+        pts += [(rel, 1.0)]
+    peak = CRASH_DV * np.pi / (2.0 * CRASH_T * 1e-3) / 9.81  # g: the half-sine's peak for its delta-v
+    for k in range(1, 21):
+        tau = CRASH_T * k / 20.0
+        pts.append((rel + tau, peak * np.sin(np.pi * tau / CRASH_T)))
+    pts.append((rel + CRASH_AFTER, 0.0))
+    return pts
+
+
+def body_load_curves(axis, pulse, angle, lcid0, end, settle=None):
     """*LOAD_BODY_X/Y/Z with curves: gravity (from t = 0) and the inertial load of the pulse (from
     T_SETTLE) in the occupant's axes, turned from the vehicle's by `angle` about y. *LOAD_BODY_i with
     value c accelerates towards -i; the apparent acceleration is -g up + a_inertial."""
@@ -95,7 +121,8 @@ def body_load_curves(axis, pulse, angle, lcid0, end):
     fwd = np.array([np.cos(a), 0.0, -np.sin(a)])
     lat = np.array([0.0, 1.0, 0.0])  # inertial push towards +y: the child's inboard side, away from the shoulder belt
     d = {"x": fwd, "y": lat, None: np.zeros(3)}[axis]
-    times = [0.0] + [T_SETTLE + t for t, _ in pulse] + [end + 1000.0]
+    settle = T_SETTLE if settle is None else settle
+    times = [0.0] + [settle + t for t, _ in pulse] + [end + 1000.0]
     vals = [0.0] + [v for _, v in pulse] + [pulse[-1][1]]
     out, lc = [], lcid0
     for k, name in enumerate("XYZ"):
@@ -108,14 +135,14 @@ def body_load_curves(axis, pulse, angle, lcid0, end):
 
 
 def case_deck(title, model, controllers, env_file, axis, pulse, end, d3plot=20.0, hands_file=None,
-              angle=CUSHION_ANGLE):
+              angle=CUSHION_ANGLE, settle=None):
     d = [f"*KEYWORD\n*TITLE\n{title}\n", f"*INCLUDE\n../../hbm_meshes/{model}/{model}.k\n"]
     if controllers:
         d.append(f"*INCLUDE\n../../hbm_meshes/{model}/{controllers}\n")
     d.append(f"*INCLUDE\n{env_file}\n")
     if hands_file:
         d.append(f"$ the hands held to the booster (about 100 N); delete this include to free them\n*INCLUDE\n{hands_file}\n")
-    d.append(body_load_curves(axis, pulse, angle, 9001, end))
+    d.append(body_load_curves(axis, pulse, angle, 9001, end, settle))
     d.append("*CONTROL_TERMINATION\n" + row([float(end)]))
     d.append("*DATABASE_GLSTAT\n" + row([1.0]) + "*DATABASE_NODOUT\n" + row([1.0]))
     d.append("*DATABASE_BINARY_D3PLOT\n" + row([d3plot]) + "*END\n")
@@ -143,6 +170,7 @@ def main():
                                               "child6_booster_env.k", axis, pulse, end, hands_file="child6_booster_hands.k")
     envs = {"child6_booster_env.k": info}
     angle = {c: CUSHION_ANGLE for c in cases}
+    env_of = {c: "child6_booster_env.k" for c in cases}
     # the adult driver: braking matrix, attentive and inattentive (active models)
     targets = anthropometry.load(os.path.join(env.ROOT, "hbm_meshes", "adult50m", "inputs.json"))
     body, _ = occupant.build(targets)
@@ -153,12 +181,28 @@ def main():
         for name, pulse in ADULT_PULSES.items():
             key = f"adult_{name}_{preset}"
             cases[key] = ("x", pulse, T_SETTLE + pulse[-1][0])
-            angle[key] = driver.RECLINE
+            angle[key], env_of[key] = driver.RECLINE, "adult50m_driver_env.k"
             files[f"{key}.k"] = case_deck(f"{key}: adult50m driver, {preset}, {name}", "adult50m",
                                           f"adult50m_active_{preset}.k", "adult50m_driver_env.k", "x", pulse,
                                           cases[key][2], angle=driver.RECLINE)
-    manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": T_SETTLE,
-                         "angle_deg": angle[k[:-2]], "environment": "child6_booster_env.k" if k.startswith("child") else "adult50m_driver_env.k"}
+    # AEB then crash: one continuous run per crash initiation time, pretensioner and airbag fired 20 ms
+    # after t0 (each its own environment file: the firing time is in its curves and sensor)
+    settle = {c: T_SETTLE for c in cases}
+    for t0 in CRASH_T0:
+        env_name = f"adult50m_driver_env_fire{t0 + FIRE_DELAY:.0f}.k"
+        text, finfo = driver.driver_env(body, t_fire=t0 + FIRE_DELAY)
+        files[env_name] = text
+        envs[env_name] = finfo
+        key = f"adult_aeb_crash_t{t0:.0f}"
+        pulse = aeb_crash_pulse(t0)
+        cases[key] = ("x", pulse, t0 + CRASH_AFTER)
+        angle[key], settle[key] = driver.RECLINE, AEB_SETTLE
+        files[f"{key}.k"] = case_deck(f"{key}: adult50m driver, attentive, AEB 1 g braking then a 35 km/h crash at {t0:.0f} ms",
+                                      "adult50m", "adult50m_active_attentive.k", env_name, "x", pulse, t0 + CRASH_AFTER,
+                                      d3plot=5.0, angle=driver.RECLINE, settle=AEB_SETTLE)
+        env_of[key] = env_name
+    manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": settle[k[:-2]],
+                         "angle_deg": angle[k[:-2]], "environment": env_of[k[:-2]]}
                 for k, v in ((f"{c}.k", cases[c]) for c in sorted(cases))}
     # Decks that are the same deck over their first SHORT_MS (the same includes, and gravity alone: every
     # pulse starts after it) share one shortened run in the default tests: the gravity deck of the group
@@ -167,7 +211,7 @@ def main():
     for name in sorted(manifest, key=lambda n: (manifest[n]["pulse_axis"] is not None, n)):
         head = "".join(line for line in files[manifest[name]["deck"]].splitlines(True)
                        if line.startswith(("*INCLUDE", "../", "child6_", "adult5")))
-        key = head + str(manifest[name]["pulse_axis"] is None or SHORT_MS < T_SETTLE)
+        key = head + str(manifest[name]["pulse_axis"] is None or SHORT_MS < manifest[name]["settle_ms"])
         manifest[name]["short_run"] = groups.setdefault(key, name)
     manifest = {"cases": manifest, "environments": envs}
     files["cases.json"] = json.dumps(manifest, indent=1, sort_keys=True) + "\n"
