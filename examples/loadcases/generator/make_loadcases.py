@@ -188,6 +188,7 @@ def main():
     # AEB then crash: one continuous run per crash initiation time, pretensioner and airbag fired 20 ms
     # after t0 (each its own environment file: the firing time is in its curves and sensor)
     settle = {c: T_SETTLE for c in cases}
+    crash_t0 = {}
     for t0 in CRASH_T0:
         env_name = f"adult50m_driver_env_fire{t0 + FIRE_DELAY:.0f}.k"
         text, finfo = driver.driver_env(body, t_fire=t0 + FIRE_DELAY)
@@ -201,8 +202,9 @@ def main():
                                       "adult50m", "adult50m_active_attentive.k", env_name, "x", pulse, t0 + CRASH_AFTER,
                                       d3plot=5.0, angle=driver.RECLINE, settle=AEB_SETTLE)
         env_of[key] = env_name
+        crash_t0[key] = t0
     manifest = {k[:-2]: {"deck": k, "end_ms": float(v[2]), "pulse_axis": v[0], "pulse_g": v[1], "settle_ms": settle[k[:-2]],
-                         "angle_deg": angle[k[:-2]], "environment": env_of[k[:-2]]}
+                         "angle_deg": angle[k[:-2]], "environment": env_of[k[:-2]], "crash_t0_ms": crash_t0.get(k[:-2])}
                 for k, v in ((f"{c}.k", cases[c]) for c in sorted(cases))}
     # Decks that are the same deck over their first SHORT_MS (the same includes, and gravity alone: every
     # pulse starts after it) share one shortened run in the default tests: the gravity deck of the group

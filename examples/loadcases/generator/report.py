@@ -30,6 +30,14 @@ def vehicle(d, angle):
     return np.stack([d @ fwd, d[..., 1], d @ up], axis=-1)
 
 
+def contact_force(run, cid):
+    """(time, |slave force|) of contact interface `cid` from /rcforc."""
+    with h5py.File(os.path.join(run, "history.h5"), "r") as f:
+        r = f["rcforc"]
+        k = list(r["ids"][:]).index(cid)
+        return r["time"][:], np.linalg.norm(r["slave_force"][:, k, :], axis=1)
+
+
 def load(run):
     with h5py.File(os.path.join(run, "history.h5"), "r") as f:
         n = f["nodout"]
@@ -82,6 +90,9 @@ def main():
              "|---|---|---|---|---|---|---|---|---|"]
     adult = ["| case | end (ms) | head CG fwd (mm @ ms) | head CG down | T1 fwd | pelvis (H-point) fwd | energy ratio "
              "| wall (s), cycles |", "|---|---|---|---|---|---|---|---|"]
+    crash = ["| case | t0 (ms) | head fwd / down at t0 (mm) | head to wheel centre at t0 (mm) | head velocity at t0 "
+             "(m/s fwd) | peak mid-sternum deflection (mm @ ms) | peak airbag contact force (kN @ ms) | energy ratio "
+             "| wall (s), cycles |", "|---|---|---|---|---|---|---|---|---|"]
     found = 0
     for case, c in sorted(manifest["cases"].items()):
         run = os.path.join(a.runs, case)
@@ -109,6 +120,20 @@ def main():
             so = slip_off(t, x, by_name, by_id, env["shoulder_centre_nodes"], i0)
             cells.append("-" if so is None else (f"yes, {so:.0f} ms" if so is not False else "no"))
             child.append(f"| {case} | {t[-1]:.0f} | " + " | ".join(cells + tail) + " |")
+        elif c.get("crash_t0_ms") is not None:
+            t0 = c["crash_t0_ms"]
+            k0 = min(int(np.searchsorted(t, t0)), len(t) - 1)
+            hd = disp(by_name["HEAD_CG"])[k0]
+            w = env["wheel_centre_node"]
+            dist = float(np.linalg.norm(x[k0, by_name["HEAD_CG"]] - x[k0, by_id[w]])) if w in by_id else float("nan")
+            v = vehicle(np.gradient(x[:, by_name["HEAD_CG"]], t, axis=0), c["angle_deg"])[k0, 0]  # mm/ms = m/s
+            chest = np.linalg.norm(x[:, by_name["STERNUM_MID"]] - x[:, by_name["SPINE_MID"]], axis=1)
+            defl = chest[0] - chest
+            kd = k0 + int(np.argmax(defl[k0:]))
+            tf, F = contact_force(run, env["contacts"]["airbag_skin"])
+            kf = int(np.argmax(F))
+            crash.append(f"| {case} | {t0:.0f} | {hd[0]:+.0f} / {-hd[2]:+.0f} | {dist:.0f} | {v:+.2f} | "
+                         f"{defl[kd]:.1f} @ {t[kd]:.0f} | {F[kf]:.2f} @ {tf[kf]:.0f} | " + " | ".join(tail) + " |")
         else:
             head = peak(t, disp(by_name["HEAD_CG"]), i0)
             cells = [f"{head[0][0]:+.0f} @ {head[0][1]:.0f}", f"{-head[2][0]:+.0f} @ {head[2][1]:.0f}"]
@@ -116,7 +141,10 @@ def main():
                 v, tt = peak(t, disp(by_name[name]), i0)[0]
                 cells.append(f"{v:+.0f} @ {tt:.0f}")
             adult.append(f"| {case} | {t[-1]:.0f} | " + " | ".join(cells + tail) + " |")
-    rows = (child if len(child) > 2 else []) + ([""] if len(child) > 2 and len(adult) > 2 else []) + (adult if len(adult) > 2 else [])
+    rows = []
+    for table in (child, adult, crash):
+        if len(table) > 2:
+            rows += ([""] if rows else []) + table
     text = "\n".join(rows) + "\n"
     print(text)
     if a.markdown:
