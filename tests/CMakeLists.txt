@@ -58,11 +58,12 @@ if(EXISTS /usr/bin/python3)
 endif()
 
 # Issue 10's gravity check of the child (3 s passive and 3 s active on the reclined rigid seat, side by
-# side on one thread each; about 70 min on two cores): the passive child slumps, the active one holds
-# its head (long, not in CI).
+# side on one thread each; about 55 min on two cores): the passive child slumps, the active one holds
+# its head within 10 mm of where it was at the end of its controllers' hold phase (300 ms), from then to
+# 3 s (long, not in CI).
 if(EXISTS /usr/bin/python3)
   add_test(NAME models_gravity_child
-    COMMAND bash -c "set -e; pids=; for v in passive active; do rm -rf \"$1/$v\"; \"$0\" solve \"$2/gravity_$v.k\" --out \"$1/$v\" -q -t 1 & pids=\"$pids $!\"; done; for p in $pids; do wait $p; done; /usr/bin/python3 \"$3\" \"$1/passive\" \"$1/active\" --settle 500"
+    COMMAND bash -c "set -e; pids=; for v in passive active; do rm -rf \"$1/$v\"; \"$0\" solve \"$2/gravity_$v.k\" --out \"$1/$v\" -q -t 1 & pids=\"$pids $!\"; done; for p in $pids; do wait $p; done; /usr/bin/python3 \"$3\" \"$1/passive\" \"$1/active\" --settle 300"
             $<TARGET_FILE:hbm> ${CMAKE_BINARY_DIR}/test_models_gravity ${CMAKE_SOURCE_DIR}/hbm_meshes/child6
             ${CMAKE_CURRENT_SOURCE_DIR}/scripts/gravity_settle_check.py)
   set_tests_properties(models_gravity_child PROPERTIES LABELS "validation;long" TIMEOUT 7200)
