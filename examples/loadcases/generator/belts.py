@@ -34,7 +34,6 @@ class Belt:
         env.blocks.append("*MAT_SEATBELT_2D\n" + row([mid2, MPUL, lc]) + row([0.0]) + row([0, 0, 0.0, 0.0, 0.0, -0.1]) + row([0.0]))
         self.rows1, self.rows2, self.rings, self.cnrb = [], [], [], []
         self.last = None  # (node id, position) the next leg starts from
-        self.last_elem = None  # the last 1D element written
         self.fixed, self.attached = [], []  # anchor nodes; (node, rigid part) pairs
         self.centre_lines = {}  # strap name -> centre node of each row, in order from its start
 
@@ -63,14 +62,13 @@ class Belt:
             e = self._element1(prev, nid)
             first = first or e
             prev = nid
-        self.last, self.last_elem = (prev, p_end), e
+        self.last = (prev, p_end)
         return first, e
 
     def start(self, p, attach=None):
         nid = self.env.node(p)
         self._hold(nid, attach)
         self.last = (nid, np.asarray(p, float))
-        self.first_node = nid
 
     def _hold(self, nid, attach):
         if attach is None:
@@ -98,7 +96,7 @@ class Belt:
         self.env.blocks.append(f"*PART\n{self.title} 2D: {name}\n" + row([pid, self.sec2, self.mid2]))
         self.pids2.append(pid)
         n = max(2, int(np.ceil(np.linalg.norm(np.asarray(b) - np.asarray(a)) / STRAP_H)))
-        c, w, d, rest = fit_strap(self.skin, a, b, push, WIDTH, CLEAR, n)
+        c, w = fit_strap(self.skin, a, b, push, WIDTH, CLEAR, n)
         first, _ = self._leg(c[0])
         self._close_ring(first)
         env = self.env
@@ -142,7 +140,7 @@ class Belt:
         out.append("*ELEMENT_SEATBELT\n" + "".join(f"{e:8d}{self.pid1:8d}{a:8d}{b:8d}{0:8d}{0.0:16.1f}\n" for e, a, b in self.rows1))
         out.append("*ELEMENT_SEATBELT\n" + "".join(f"{e:8d}{p:8d}{a:8d}{b:8d}{0:8d}{0.0:16.1f}{c:8d}{d:8d}\n"
                                                    for e, p, a, b, c, d in self.rows2))
-        for ring_id, (e1, e2, mu, nid, title) in enumerate(self.rings):
+        for e1, e2, mu, nid, _ in self.rings:
             out.append("*ELEMENT_SEATBELT_SLIPRING\n" + row([env.ids.take("dev"), e1, e2, mu, nid, None, mu]))
         if self.retractor:
             rid, nid, e, lc = self.retractor

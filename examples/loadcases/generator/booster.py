@@ -16,7 +16,7 @@ the cushion angle: vehicle up is (sin 10, 0, cos 10) and forward (cos 10, 0, -si
 import numpy as np
 
 from belts import WIDTH as BELT_W, Belt
-from env import Env, Skin
+from env import Env, Skin, vehicle_axes
 from kfile import row
 
 CUSHION_ANGLE = 10.0  # degrees, cushion to floor
@@ -29,11 +29,6 @@ T_RIGID = 10.0  # mm, contact thickness of the rigid shells
 GAP = 0.5  # mm between contact surfaces at t = 0
 PAYOUT = [(0.0, 0.0), (13.0, 0.013), (54.0, 0.050), (55.0, 1.050), (100.0, 10.0)]  # mm, kN [issue 11]
 FRICTION, FRICTION_BOOSTER, FRICTION_RING = 0.3, 0.55, 0.3
-
-
-def vehicle_axes():
-    a = np.radians(CUSHION_ANGLE)
-    return np.array([np.cos(a), 0.0, -np.sin(a)]), np.array([np.sin(a), 0.0, np.cos(a)])
 
 
 def upper_skin(body, env, title):
@@ -57,7 +52,7 @@ def booster_env(body):
     skin = Skin(body)
     skin_set, kept = upper_skin(body, env, "SKIN without shanks and feet (seat contacts)")
     x = np.array(body.mesh.x)[np.array(kept) - 1]
-    fwd, up = vehicle_axes()
+    fwd, up = vehicle_axes(CUSHION_ANGLE)
     h = 0.5 * T_RIGID + GAP  # rigid mid-surfaces this far from the surfaces they face
     bx, bw, bh = BOOSTER
     z_cushion = -bh + 0.5 * T_RIGID - T_RIGID - GAP  # cushion mid-surface: the booster bottom surface (z = -bh) + the gap

@@ -21,7 +21,7 @@ import numpy as np
 
 import airbag
 from belts import WIDTH as BELT_W, Belt
-from env import Env, Skin
+from env import Env, Skin, vehicle_axes
 from kfile import row
 
 RECLINE = 5.0  # degrees, as hbm_meshes/generator/seat.py
@@ -44,18 +44,6 @@ PAYOUT = [(0.0, 0.0), (2.0, 4.0), (1000.0, 4.0)]  # mm, kN
 LIMIT = 4.0  # kN
 PRE_FORCE = [(0.0, 0.0), (3.0, 2.0), (10.0, 2.0)]  # ms after firing, kN
 SPOOL_LEN = 150.0  # mm: the retractor's element, longer than the pull-in (~30-100 mm; it shrinks by it)
-
-
-def vehicle_axes():
-    a = np.radians(RECLINE)
-    return np.array([np.cos(a), 0.0, -np.sin(a)]), np.array([np.sin(a), 0.0, np.cos(a)])
-
-
-def skin_points(body):
-    """Coordinates of the skin's nodes (faces of the flesh and the head's shells)."""
-    faces = list(body.skin) + [ns for _, ns in body.mesh.parts[body.skin_shell_part].elements]
-    ids = np.array(sorted({n for f in faces for n in f}))
-    return np.array(body.mesh.x)[ids - 1]
 
 
 def add_seat(env, body):
@@ -111,7 +99,7 @@ def disc(env, pid, c, e1, e2, R):
 def wheel_frame(body, skin_x):
     """Wheel centre and axes (e1 up the wheel plane, e2 = y, n = e1 x e2 towards the driver), and the
     sternum's skin point."""
-    fwd, up = vehicle_axes()
+    fwd, up = vehicle_axes(RECLINE)
     st = body.mesh.coords(body.named["STERNUM_MID"])
     near = skin_x[(np.abs(skin_x[:, 1]) < 25.0) & (np.abs(skin_x[:, 2] - st[2]) < 20.0)]
     front = near[np.argmax(near @ fwd)]
@@ -140,7 +128,7 @@ def add_wheel(env, c, e1, e2, n):
 
 def add_knee_bolster(env, body, skin_x):
     """A plane KNEE_GAP ahead of the knees' skin, BOLSTER_TILT from vertical (top forward)."""
-    fwd, up = vehicle_axes()
+    fwd, up = vehicle_axes(RECLINE)
     a = np.radians(BOLSTER_TILT)
     eb = np.sin(a) * fwd + np.cos(a) * up  # up the bolster
     nb = np.cos(a) * fwd - np.sin(a) * up  # its normal, away from the driver
@@ -157,7 +145,7 @@ def add_knee_bolster(env, body, skin_x):
 
 def add_belt(env, body, skin, t_fire):
     """The three-point belt (lap anchor -y, buckle +y, D-ring above and behind the -y shoulder)."""
-    fwd, up = vehicle_axes()
+    fwd, up = vehicle_axes(RECLINE)
     ey = np.array([0.0, 1.0, 0.0])
     X = lambda n: body.mesh.coords(body.named[n])
     seg = lambda s: np.array([body.mesh.coords(n) for n in sorted(body.segments[s])])
@@ -204,7 +192,7 @@ def driver_env(body, t_fire=None):
     contacts. t_fire (ms): the pretensioner and the airbag fire then; None: neither (braking cases)."""
     env = Env()
     skin = Skin(body)
-    sx = skin_points(body)
+    sx = skin.points
     seat = add_seat(env, body)
     c, e1, e2, n, sternum_skin = wheel_frame(body, sx)
     wheel, wheel_node = add_wheel(env, c, e1, e2, n)
@@ -226,7 +214,7 @@ def driver_env(body, t_fire=None):
     text = (f"*KEYWORD\n*TITLE\n{body.t.name} in the driver's seat: wheel, knee bolster, three-point belt"
             f"{', pretensioner and airbag fired at %g ms' % t_fire if t_fire is not None else ''}\n"
             + env.text() + bag_text + belt_text + history + "*END\n")
-    fwd, _ = vehicle_axes()
+    fwd, _ = vehicle_axes(RECLINE)
     info = {"seat": seat, "wheel": wheel, "knee_bolster": bolster, "belt_2d": belt.pids2, "belt_1d": belt.pid1,
             "retractor": belt.retractor[0], "pretensioner": belt.pretensioner[0] if belt.pretensioner else None,
             "t_fire": t_fire, "contacts": cids, "wheel_centre_node": wheel_node,

@@ -1,6 +1,5 @@
 """Shared pieces of the vehicle environments: id ranges, rigid planes and boxes, the occupant's skin
-as triangles, seat belts fitted over the skin (2D on the body, 1D to the anchors, sliprings, retractor),
-pulses and the deck frame (gravity, body loads, outputs)."""
+as triangles, and the fitting of straps over the skin (belts.py builds the belts from them)."""
 
 import os
 import sys
@@ -100,10 +99,11 @@ class Env:
         return "".join(out + self.blocks)
 
 
-def rot_y(deg):
-    """Rotation about y by `deg` (x towards -z for positive angles: a recline of the x-z plane)."""
-    b = np.radians(deg)
-    return np.array([[np.cos(b), 0.0, np.sin(b)], [0.0, 1.0, 0.0], [-np.sin(b), 0.0, np.cos(b)]])
+def vehicle_axes(angle):
+    """The vehicle's forward and up directions in the occupant's axes, which are turned from the
+    vehicle's by `angle` (degrees) about y (the seat's tilt: gravity is tilted, the model is not)."""
+    a = np.radians(angle)
+    return np.array([np.cos(a), 0.0, -np.sin(a)]), np.array([np.sin(a), 0.0, np.cos(a)])
 
 
 class Skin:
@@ -120,6 +120,14 @@ class Skin:
                 tris.append((a, c, d))
         t = np.array(tris)
         self.p0, self.e1, self.e2 = x[t[:, 0]], x[t[:, 1]] - x[t[:, 0]], x[t[:, 2]] - x[t[:, 0]]
+        self.points = x[np.unique(t)]  # the skin's nodes
+        # unit normals and the projection's Gram terms (clear_points)
+        n = np.cross(self.e1, self.e2)
+        self.normal = n / np.linalg.norm(n, axis=1)[:, None]
+        self.d00 = np.einsum("ij,ij->i", self.e1, self.e1)
+        self.d01 = np.einsum("ij,ij->i", self.e1, self.e2)
+        self.d11 = np.einsum("ij,ij->i", self.e2, self.e2)
+        self.gram = self.d00 * self.d11 - self.d01 * self.d01
 
     def hits(self, origin, d):
         """(t, exiting) of every crossing of origin + t d with the skin (Moller-Trumbore on every
@@ -159,8 +167,7 @@ def clear_points(skin, pts, gap):
     """Moves each point that lies within `gap` in front of (or behind) a skin triangle it projects onto
     out along that triangle's normal to `gap`: the lift along one direction leaves points grazing
     faces that run along it (the torso's top beside the neck)."""
-    n = np.cross(skin.e1, skin.e2)
-    n /= np.linalg.norm(n, axis=1)[:, None]
+    n = skin.normal
     out = []
     for p in pts:
         p = np.array(p, float)
@@ -169,14 +176,10 @@ def clear_points(skin, pts, gap):
             dist = np.einsum("ij,ij->i", r, n)
             q = r - dist[:, None] * n  # in-plane offset from p0
             # barycentric coordinates of the projection
-            d00 = np.einsum("ij,ij->i", skin.e1, skin.e1)
-            d01 = np.einsum("ij,ij->i", skin.e1, skin.e2)
-            d11 = np.einsum("ij,ij->i", skin.e2, skin.e2)
             d20 = np.einsum("ij,ij->i", q, skin.e1)
             d21 = np.einsum("ij,ij->i", q, skin.e2)
-            den = d00 * d11 - d01 * d01
-            v = (d11 * d20 - d01 * d21) / den
-            w = (d00 * d21 - d01 * d20) / den
+            v = (skin.d11 * d20 - skin.d01 * d21) / skin.gram
+            w = (skin.d00 * d21 - skin.d01 * d20) / skin.gram
             on = (v >= -0.1) & (w >= -0.1) & (v + w <= 1.1) & (dist < gap) & (dist > -3.0 * gap)  # edges too
             if not on.any():
                 break
@@ -202,8 +205,7 @@ def taut_profile(s, h):
 def fit_strap(skin, a, b, push, width, clearance, n):
     """A straight strap from a to b laid over the skin: n + 1 stations; at each, the edges and the centre
     line are pushed along `push` (made normal to the strap) until they clear the skin by `clearance`,
-    then the profile is pulled taut. Returns (centre points (n+1, 3), width direction, push direction,
-    lifted: which stations rest on the body)."""
+    then the profile is pulled taut. Returns the centre points (n+1, 3) and the width direction."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     t = (b - a) / np.linalg.norm(b - a)
     d = np.asarray(push, float) - np.dot(push, t) * t
@@ -216,6 +218,5 @@ def fit_strap(skin, a, b, push, width, clearance, n):
         c = a + s[i] * t
         for off in np.linspace(-0.5 * width, 0.5 * width, 7):
             h[i] = max(h[i], skin.lift(c + off * w, d, clearance))
-    rest = h > 0
     h = taut_profile(s, h)
-    return a + s[:, None] * t + h[:, None] * d, w, d, rest
+    return a + s[:, None] * t + h[:, None] * d, w

@@ -29,7 +29,6 @@ from kfile import curve, row  # noqa: E402
 
 T_SETTLE = 300.0  # ms
 SHORT_MS = 50.0  # ms, the default tests' shortened runs
-g = 1.0  # pulses in g
 
 
 def ramp_hold(peak, rate, hold):
@@ -116,9 +115,7 @@ def body_load_curves(axis, pulse, angle, lcid0, end, settle=None):
     """*LOAD_BODY_X/Y/Z with curves: gravity (from t = 0) and the inertial load of the pulse (from
     T_SETTLE) in the occupant's axes, turned from the vehicle's by `angle` about y. *LOAD_BODY_i with
     value c accelerates towards -i; the apparent acceleration is -g up + a_inertial."""
-    a = np.radians(angle)
-    up = np.array([np.sin(a), 0.0, np.cos(a)])
-    fwd = np.array([np.cos(a), 0.0, -np.sin(a)])
+    fwd, up = env.vehicle_axes(angle)
     lat = np.array([0.0, 1.0, 0.0])  # inertial push towards +y: the child's inboard side, away from the shoulder belt
     d = {"x": fwd, "y": lat, None: np.zeros(3)}[axis]
     settle = T_SETTLE if settle is None else settle

@@ -22,11 +22,14 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+from env import vehicle_axes  # noqa: E402
+
+
 def vehicle(d, angle):
-    """d in vehicle axes (forward, lateral, up): the occupant's axes are turned from the vehicle's by
-    `angle` about y (the cushion angle, cases.json angle_deg)."""
-    a = np.radians(angle)
-    fwd, up = np.array([np.cos(a), 0.0, -np.sin(a)]), np.array([np.sin(a), 0.0, np.cos(a)])
+    """d in vehicle axes (forward, lateral, up); `angle`: cases.json angle_deg (env.vehicle_axes)."""
+    fwd, up = vehicle_axes(angle)
     return np.stack([d @ fwd, d[..., 1], d @ up], axis=-1)
 
 

@@ -6,42 +6,28 @@
 """
 
 import argparse
-import ast
 import json
 import os
-import subprocess
 import sys
-import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 
 import env  # noqa: E402  (puts the occupant generator on the path)
-import airbag  # noqa: E402
 import anthropometry  # noqa: E402
 import occupant  # noqa: E402
 from driver import RECLINE, driver_env  # noqa: E402
 from kfile import row  # noqa: E402
 from make_loadcases import body_load_curves  # noqa: E402
-
-HBM = os.environ.get("HBM", "/work/main/build/hbm")
+import tryout  # noqa: E402
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", default="adult50m")
-    ap.add_argument("--t-fire", type=float, default=5.0, help="ms; negative: no firing (braking)")
-    ap.add_argument("--solve", type=float, default=0.0, help="end time (ms) of a solve after the check")
-    ap.add_argument("-o", "--out", default=None)
-    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                    help="override an airbag.py constant (a Python literal), e.g. --set SCALE=0.9")
+    tryout.add_options(ap, 5.0, "ms; negative: no firing (braking)")
     a = ap.parse_args()
-    for kv in a.set:
-        name, value = kv.split("=", 1)
-        setattr(airbag, name, ast.literal_eval(value))
-    out = a.out or tempfile.mkdtemp(prefix="driver_")
-    os.makedirs(out, exist_ok=True)
+    out = tryout.setup(a, "driver_")
     body, _ = occupant.build(anthropometry.load(os.path.join(env.ROOT, "hbm_meshes", a.model, "inputs.json")))
     t_fire = a.t_fire if a.t_fire >= 0 else None
     text, info = driver_env(body, t_fire)
@@ -59,12 +45,7 @@ def main():
     with open(os.path.join(out, "info.json"), "w") as f:
         json.dump(info, f, indent=1)
     print(out)
-    r = subprocess.run([HBM, "check", path], capture_output=True, text=True)
-    print(r.stdout[-4000:], r.stderr[-4000:])
-    if a.solve and r.returncode == 0:
-        t0 = time.time()
-        r = subprocess.run([HBM, "solve", path, "--out", os.path.join(out, "run"), "-q", "-t", "1"], capture_output=True, text=True)
-        print(r.stdout[-3000:], r.stderr[-3000:], f"wall {time.time() - t0:.1f} s")
+    tryout.check_and_solve(path, out, a.solve, 4000)
 
 
 if __name__ == "__main__":
