@@ -19,12 +19,20 @@ const char* formulation_name(SolidFormulation f) {
   }
   return "?";
 }
-const char* structural_name(StructuralKind k) {
+std::string structural_name(StructuralKind k, const Model& m, int part_index) {
+  if (k == StructuralKind::membrane) {  // *SECTION_SHELL ELFORM 5 or 9, or a 2D belt (*SECTION_SEATBELT)
+    const Part& p = m.parts[static_cast<std::size_t>(part_index)];
+    if (p.material_index >= 0 && m.materials[static_cast<std::size_t>(p.material_index)].keyword == "*MAT_SEATBELT_2D")
+      return "membrane (2D belt)";
+    if (p.section_kind == SectionKind::shell && p.section_index >= 0)
+      return fmt::format("membrane (ELFORM {})", m.shell_sections[static_cast<std::size_t>(p.section_index)].elform);
+    return "membrane";
+  }
   switch (k) {
     case StructuralKind::truss: return "truss (ELFORM 3)";
     case StructuralKind::discrete: return "discrete";
     case StructuralKind::shell: return "shell BT (ELFORM 2)";
-    case StructuralKind::membrane: return "membrane (ELFORM 5)";
+    case StructuralKind::membrane: break;
     case StructuralKind::shell_tri: return "shell C0 tri (ELFORM 4)";
     case StructuralKind::beam: return "beam";
     case StructuralKind::seatbelt: return "seat belt (1D)";
@@ -92,8 +100,9 @@ int check(const CheckArgs& args) {
       per_type[formulation_name(b->formulation)] += b->size();
     }
     for (const auto& b : sim.structural_blocks()) {
-      per_part[b->part_index][structural_name(b->kind)] += b->size();
-      per_type[structural_name(b->kind)] += b->size();
+      const std::string name = structural_name(b->kind, m, b->part_index);
+      per_part[b->part_index][name] += b->size();
+      per_type[name] += b->size();
     }
     std::vector<long> rigid_elements(m.parts.size(), 0);
     for (std::size_t e = 0; e < m.solids.size(); ++e) ++rigid_elements[m.solids.part_index[e]];

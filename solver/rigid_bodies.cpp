@@ -260,13 +260,16 @@ void RigidBodies::finish_body(RigidBody& b, const Model& m, const std::vector<do
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(Ie);
   Eigen::Matrix3d V = es.eigenvectors();
   if (V.determinant() < 0) V.col(2) = -V.col(2);
+  // Scale of the round-off: the largest moment, or for a body of point masses the trace of their second
+  // moment about its first point (a body whose mass sits at one point has I = 0 and noise of either sign).
   const double imax = std::max(es.eigenvalues().maxCoeff(), 0.0);
+  const double scale = given ? imax : std::max(imax, mm.S[0] + mm.S[4] + mm.S[8]);
   for (int k = 0; k < 3; ++k) {
     const double ik = es.eigenvalues()(k);
-    if (ik < -1e-9 * imax)
+    if (ik < -1e-9 * scale)
       throw SetupError(fmt::format("{}: rigid body {}: the inertia tensor is not positive (principal value {:g})",
                                    m.where(b.loc), b.id, ik));
-    b.principal[k] = ik > 1e-12 * imax ? ik : 0.0;  // a line or point body has no inertia about some axes
+    b.principal[k] = ik > 1e-12 * scale ? ik : 0.0;  // a line or point body has no inertia about some axes
     for (int d = 0; d < 3; ++d) b.axes[3 * k + d] = V(d, k);
   }
   b.local.resize(3 * b.nodes.size());

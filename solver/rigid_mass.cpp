@@ -14,7 +14,7 @@ constexpr double kQuad[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
 }  // namespace
 
 std::array<double, 9> MassMoments::inertia() const {
-  const std::array<double, 3> c = centre();
+  const std::array<double, 3> c = {s[0] / m, s[1] / m, s[2] / m};  // relative to o
   std::array<double, 9> Sc{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) Sc[3 * i + j] = S[3 * i + j] - m * c[i] * c[j];

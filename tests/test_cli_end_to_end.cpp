@@ -153,6 +153,16 @@ TEST(Cli, CheckPrintsTheModelSummary) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
 }
 
+TEST(Cli, CheckNamesEachMembraneFormulation) {
+  // The driver deck has *SECTION_SHELL ELFORM 9 airbag fabric and 2D belt straps (*SECTION_SEATBELT):
+  // both are membrane blocks, and check used to call every one "ELFORM 5".
+  const Result r = run(std::string("check ") + HBM_SOURCE_DIR + "/examples/loadcases/adult_aeb_crash_t650.k");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("membrane (ELFORM 9)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("membrane (2D belt)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("ELFORM 5"), std::string::npos) << r.out;
+}
+
 // Two unit hexes, the upper one started 0.1 mm inside the lower one (nodes 1-8 and 11-18),
 // surface-to-surface contact, *CONTROL_CONTACT IGNORE 1.
 std::string overlap_deck() {

@@ -4,6 +4,8 @@
 // nodal rigid bodies, extra nodes, *PART_INERTIA. SI units.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <cstdio>
 
@@ -111,6 +113,34 @@ TEST(RigidMass, HexBoxAndShellPlateMatchClosedForms) {
   EXPECT_NEAR(mm.m, mp, 1e-12 * mp);
   EXPECT_NEAR(I[8], mp * (lx * lx + ly * ly) / 12, 1e-12 * mp);
   EXPECT_NEAR(I[0], mp * (ly * ly + t * t) / 12, 1e-12 * mp);
+}
+
+TEST(RigidBody, LineOfNodesFarFromTheOriginHasNoInertiaAboutItsLine) {
+  // The end row of a 2D belt strap and its 1D node (a nodal rigid body; the node sits on the row),
+  // placed 10 m from the origin, as vehicle models often are. Its inertia about its own line is 0.
+  // Accumulated about the origin it came out as 3e-11 of the largest, above the solver's cut-off for
+  // "no inertia" (1e-12, rigid_bodies.cpp); in the driver deck, 0.7 m from the origin, a row straight to
+  // the deck's 10 digits gave the same (the belt's step fell to 0.01 us).
+  const double d[3] = {-3.29046393, 10.1536901, 5.4841066}, far[3] = {3000.0, -5000.0, 10000.0};
+  const double m[6] = {0.6e-4, 1.2e-4, 1.2e-4, 1.2e-4, 0.6e-4, 3e-4};
+  const int k[6] = {0, 1, 2, 3, 4, 2};
+  MassMoments mm;
+  double cz = 0.0, mt = 0.0;
+  for (int a = 0; a < 6; ++a) {
+    const double p[3] = {-28.03437848 + far[0] + k[a] * d[0], -178.9623802 + far[1] + k[a] * d[1],
+                         645.8354382 + far[2] + k[a] * d[2]};
+    mm.add_point(m[a], p);
+    cz += m[a] * p[2], mt += m[a];
+  }
+  const auto I = mm.inertia();
+  Eigen::Matrix3d Ie;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Ie(i, j) = I[3 * i + j];
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Ie).eigenvalues();
+  // Round-off of the moments about a point of the body: ~1e-16 of the largest (the body's size, 40 mm,
+  // not its distance, sets it); the cut-off is 1e-12.
+  EXPECT_LT(std::abs(ev.minCoeff()), 1e-14 * ev.maxCoeff());
+  EXPECT_NEAR(mm.centre()[2], cz / mt, 1e-9 * std::abs(cz / mt));  // the centre is unchanged
 }
 
 TEST(RigidBody, TorqueFreeTopConservesAngularMomentum) {

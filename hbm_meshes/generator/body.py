@@ -11,6 +11,7 @@ from mesh import Mesh, annulus_section, ellipsoid_shell, frame, ogrid_section
 
 RIB_SHARE = 0.55  # rib height over the vertebral spacing (13 mm in the adult male; the rest is intercostal) [M]
 THIGH_CUT = 0.035  # fraction of stature ahead of the hip joints: the thighs' roots
+ROOT_DEPTH = 10.0  # mm in the adult male, scaled: how far a thigh's root reaches into the buttocks
 
 
 def ring_faces(levels, ring):
@@ -18,6 +19,44 @@ def ring_faces(levels, ring):
     extruded section, in level order, then around the ring)."""
     return [(lo[ring[k]], lo[ring[(k + 1) % len(ring)]], hi[ring[(k + 1) % len(ring)]], hi[ring[k]])
             for lo, hi in zip(levels[:-1], levels[1:]) for k in range(len(ring))]
+
+
+def ray_triangle(p, w, a, b, c):
+    """Distance along the unit direction w from p to the triangle abc (Moller-Trumbore), None if it misses."""
+    e1, e2 = b - a, c - a
+    h = np.cross(w, e2)
+    det = e1 @ h
+    if abs(det) < 1e-12:
+        return None
+    sv = p - a
+    u = (sv @ h) / det
+    q = np.cross(sv, e1)
+    v = (w @ q) / det
+    t = (e2 @ q) / det
+    return t if u >= 0.0 and v >= 0.0 and u + v <= 1.0 and t > 0.0 else None
+
+
+def ray_hit(mesh, faces, p, d):
+    """Distance along -d from p to the first of the quads it crosses (None if none). A warped quad is
+    met at the mean of its two triangulations, so that mirror-image faces give mirror-image hits."""
+    best = None
+    for f in faces:
+        X = [mesh.coords(n) for n in f]
+        hits = []
+        for tris in (((0, 1, 2), (0, 2, 3)), ((0, 1, 3), (1, 2, 3))):
+            ts = [t for t in (ray_triangle(p, -d, *(X[k] for k in tri)) for tri in tris) if t is not None]
+            if ts:
+                hits.append(min(ts))
+        if hits and (best is None or np.mean(hits) < best):
+            best = float(np.mean(hits))
+    return best
+
+
+def root_shift(mesh, faces, p, d, depth, reach=1.0e4):
+    """How far a limb root's point p moves back (along -d) to lie `depth` behind the first of the faces
+    met coming from ahead along its line (0 if it is that deep already, or the line misses them)."""
+    t = ray_hit(mesh, faces, p + reach * d, d)
+    return 0.0 if t is None else max(0.0, depth - (reach - t))
 
 
 class RigidBody:
@@ -293,7 +332,11 @@ class Body:
         self.skin_shell_part = P.HEAD
 
     # --- limbs: elliptic tubes of flesh on a rigid bone tube
-    def tube(self, flesh, bone, p0, p1, r0, r1, n_theta, aspect, seg_len, segment):
+    def tube(self, flesh, bone, p0, p1, r0, r1, n_theta, aspect, seg_len, segment, root=None):
+        """A limb's flesh annulus from p0 to p1 around its bone. `root` (faces, depth): the first level's
+        points move back along the axis through the faces (the first face met coming from ahead) and `depth`
+        beyond, at most half the radius r0 (where the faces recede steeply, at their lateral edge), so that
+        the limb's root lies inside the neighbouring segment instead of leaving a slot before it."""
         m = self.mesh
         p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
         d, e1, e2 = frame(p1 - p0)
@@ -305,7 +348,10 @@ class Body:
             s = i / ns
             r = r0 + (r1 - r0) * s
             c = p0 + s * (p1 - p0)
-            levels.append([m.node(c + r * u * e1 + r * aspect * v * e2) for u, v in pts])
+            x = [c + r * u * e1 + r * aspect * v * e2 for u, v in pts]
+            if i == 0 and root is not None:
+                x = [q - min(0.5 * r0, root_shift(self.mesh, root[0], q, d, root[1])) * d for q in x]
+            levels.append([m.node(q) for q in x])
         for i in range(ns):
             for q in quads:
                 m.element(flesh, [levels[i][p] for p in q] + [levels[i + 1][p] for p in q])
@@ -323,6 +369,7 @@ class Body:
         L = t.length
         g = 3.0 * self.s  # gap between neighbouring tubes
         hs = self.h * 0.022 * S  # axial element length
+        torso_skin = list(self.skin)  # the torso's, head's and neck's: the limbs are not built yet
         for side, sgn in (("L", 1.0), ("R", -1.0)):
             # leg: thigh forward from the hip, shank down from the knee, foot forward on the floor
             r_tp, r_td = 0.054 * S, 0.036 * S
@@ -334,8 +381,11 @@ class Body:
             x_front = lay.section(lay.z_hip)[0] + lay.section(lay.z_hip)[1]
             fpid, bpid = P.limb_part(side, "thigh"), P.limb_part(side, "thigh", True)
             self.part_pair(side, "thigh")
+            # The thigh's root reaches ROOT_DEPTH into the buttocks: the crease between them is closed
+            # (a slot there, up to 20 mm wide where the torso's front recedes, let a lap belt slip
+            # through, docs/models.md); the segments overlap (the model has no self-contact).
             self.tube(fpid, bpid, (x_front + g, y_leg, z_leg), (knee[0], y_leg, z_leg), r_tp, r_td, self.fine(16),
-                      1.0, hs, f"thigh_{side}")
+                      1.0, hs, f"thigh_{side}", root=(torso_skin, ROOT_DEPTH * self.s))
             self.rigid(bpid, f"FEMUR_{side}", f"thigh_{side}", 0.5 * (hip + knee), (0.07 * S, 0.07 * S, 0.02 * S))
             self.joint("spherical", f"HIP_{side}", P.PELVIS, bpid, hip, stiffness="hip")
             r_sp, r_sd = 0.034 * S, 0.022 * S

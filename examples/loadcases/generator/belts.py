@@ -12,6 +12,9 @@ from kfile import row
 WIDTH, THICK, MPUL = 48.0, 1.2, 6.0e-5
 LOADING = [(0.0, 0.0), (0.02, 1.5), (0.05, 5.5), (0.08, 10.0), (0.2, 30.0)]  # strain, kN
 LEG_H = 15.0  # mm, length of the 1D elements
+# mm, *MAT_SEATBELT LMIN: a ring's element passes through the ring at this length. With LMIN 0 it shrank
+# to 1e-6 of its length first, and the belt's step fell from 2.65 to 0.14 us (child, 2 g braking).
+LMIN = 3.0
 STRAP_H = 8.0  # mm, length of the 2D elements along the belt
 STRAP_NW = 4  # 2D elements across the width
 CLEAR = 0.5 * THICK + 2.0  # mm, belt mid-surface above the skin at the stations (the chords between stations sag by up to ~0.6 mm over the shoulder)
@@ -30,7 +33,7 @@ class Belt:
         env.blocks.append(f"*PART\n{title} 1D\n" + row([self.pid1, sec1, mid1]))
         env.blocks.append("*SECTION_SEATBELT\n" + row([sec1]))
         env.blocks.append("*SECTION_SEATBELT\n" + row([sec2, 0.0, THICK]))
-        env.blocks.append("*MAT_SEATBELT\n" + row([mid1, MPUL, lc]))
+        env.blocks.append("*MAT_SEATBELT\n" + row([mid1, MPUL, lc, 0, LMIN]))
         env.blocks.append("*MAT_SEATBELT_2D\n" + row([mid2, MPUL, lc]) + row([0.0]) + row([0, 0, 0.0, 0.0, 0.0, -0.1]) + row([0.0]))
         self.rows1, self.rows2, self.rings, self.cnrb = [], [], [], []
         self.last = None  # (node id, position) the next leg starts from
