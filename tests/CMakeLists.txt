@@ -57,6 +57,16 @@ if(EXISTS /usr/bin/python3)
   set_tests_properties(models_regenerate PROPERTIES LABELS "unit" TIMEOUT 300)
 endif()
 
+# The thighs' roots close the hip crease on their medial half (a slot there let a lap belt through,
+# docs/models.md "The thighs' roots"), checked on the shipped meshes.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME models_hip_crease
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/hip_crease_check.py
+            ${CMAKE_SOURCE_DIR}/hbm_meshes/child6/child6.k ${CMAKE_SOURCE_DIR}/hbm_meshes/adult50m/adult50m.k
+            ${CMAKE_SOURCE_DIR}/hbm_meshes/adult50f/adult50f.k)
+  set_tests_properties(models_hip_crease PROPERTIES LABELS "unit" TIMEOUT 120)
+endif()
+
 # Issue 10's gravity check of the child (3 s passive and 3 s active on the reclined rigid seat, side by
 # side on one thread each; about 55 min on two cores): the passive child slumps, the active one holds
 # its head within 10 mm of where it was at the end of its controllers' hold phase (300 ms), from then to
