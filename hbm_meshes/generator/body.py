@@ -36,12 +36,12 @@ def ray_triangle(p, w, a, b, c):
     return t if u >= 0.0 and v >= 0.0 and u + v <= 1.0 and t > 0.0 else None
 
 
-def ray_hit(mesh, faces, p, d):
-    """Distance along -d from p to the first of the quads it crosses (None if none). A warped quad is
-    met at the mean of its two triangulations, so that mirror-image faces give mirror-image hits."""
+def ray_hit(quads, p, d):
+    """Distance along -d from p to the first of the quads (4 x 3 corner arrays) it crosses (None if none).
+    A warped quad is met at the mean of its two triangulations, so that mirror-image faces give
+    mirror-image hits."""
     best = None
-    for f in faces:
-        X = [mesh.coords(n) for n in f]
+    for X in quads:
         hits = []
         for tris in (((0, 1, 2), (0, 2, 3)), ((0, 1, 3), (1, 2, 3))):
             ts = [t for t in (ray_triangle(p, -d, *(X[k] for k in tri)) for tri in tris) if t is not None]
@@ -52,10 +52,10 @@ def ray_hit(mesh, faces, p, d):
     return best
 
 
-def root_shift(mesh, faces, p, d, depth, reach=1.0e4):
-    """How far a limb root's point p moves back (along -d) to lie `depth` behind the first of the faces
+def root_shift(quads, p, d, depth, reach=1.0e4):
+    """How far a limb root's point p moves back (along -d) to lie `depth` behind the first of the quads
     met coming from ahead along its line (0 if it is that deep already, or the line misses them)."""
-    t = ray_hit(mesh, faces, p + reach * d, d)
+    t = ray_hit(quads, p + reach * d, d)
     return 0.0 if t is None else max(0.0, depth - (reach - t))
 
 
@@ -333,10 +333,11 @@ class Body:
 
     # --- limbs: elliptic tubes of flesh on a rigid bone tube
     def tube(self, flesh, bone, p0, p1, r0, r1, n_theta, aspect, seg_len, segment, root=None):
-        """A limb's flesh annulus from p0 to p1 around its bone. `root` (faces, depth): the first level's
-        points move back along the axis through the faces (the first face met coming from ahead) and `depth`
-        beyond, at most half the radius r0 (where the faces recede steeply, at their lateral edge), so that
-        the limb's root lies inside the neighbouring segment instead of leaving a slot before it."""
+        """A limb's flesh annulus from p0 to p1 around its bone. `root` (quads, depth), the quads as corner
+        coordinate arrays: the first level's points move back along the axis through the quads (the first
+        met coming from ahead) and `depth` beyond, at most half the radius r0 (where the quads recede
+        steeply, at their lateral edge), so that the limb's root lies inside the neighbouring segment
+        instead of leaving a slot before it."""
         m = self.mesh
         p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
         d, e1, e2 = frame(p1 - p0)
@@ -350,7 +351,7 @@ class Body:
             c = p0 + s * (p1 - p0)
             x = [c + r * u * e1 + r * aspect * v * e2 for u, v in pts]
             if i == 0 and root is not None:
-                x = [q - min(0.5 * r0, root_shift(self.mesh, root[0], q, d, root[1])) * d for q in x]
+                x = [q - min(0.5 * r0, root_shift(root[0], q, d, root[1])) * d for q in x]
             levels.append([m.node(q) for q in x])
         for i in range(ns):
             for q in quads:
@@ -369,7 +370,8 @@ class Body:
         L = t.length
         g = 3.0 * self.s  # gap between neighbouring tubes
         hs = self.h * 0.022 * S  # axial element length
-        torso_skin = list(self.skin)  # the torso's, head's and neck's: the limbs are not built yet
+        # the torso's, head's and neck's skin (the limbs are not built yet), as corner coordinates once
+        torso_skin = [np.array([self.mesh.coords(n) for n in f]) for f in self.skin]
         for side, sgn in (("L", 1.0), ("R", -1.0)):
             # leg: thigh forward from the hip, shank down from the knee, foot forward on the floor
             r_tp, r_td = 0.054 * S, 0.036 * S
